@@ -57,6 +57,18 @@ double bottom_pressure(const Simulation& sim, double x_min, double x_max) {
   return p / count + ph.eos.rho0 * ph.gravity_magnitude() * height / count;
 }
 
+double fluid_top(const Simulation& sim) {
+  const auto& f = sim.fluid();
+  const auto& ph = sim.physics();
+  const double g = ph.gravity_magnitude();
+  if (g <= 0.0) return NAN;
+  const double lowest = sim.scenario().container->lowest_height({ph.gx, ph.gy});
+  double top = -INFINITY;
+  for (std::size_t i = 0; i < f.size(); ++i)
+    if (!sim.is_outside(i)) top = std::max(top, -(ph.gx * f.x[i] + ph.gy * f.y[i]) / g - lowest);
+  return top;
+}
+
 double max_speed(const Simulation& sim) {
   const auto& f = sim.fluid();
   double v2 = 0;

@@ -72,9 +72,10 @@ std::string hostname() {
 
 // One row of series.csv, kept in memory too for the validation at the end.
 struct SeriesRow {
-  double t, dt, kinetic, potential, internal, dissipated, wall_work, residual, mass, px, py, angular;
-  std::int64_t step, outside_now, escaped_total;
-  double front_x, residual_height;
+  double t, dt, kinetic, potential, internal, dissipated, wall_work, wall_work_force, wall_work_constraint, residual, mass,
+      px, py, angular;
+  std::int64_t step, outside_now, escaped_total, crossings, crossed_particles;
+  double max_depth_over_dx, fluid_top, front_x, residual_height;
   std::vector<double> probes;
   double bottom_pressure = NAN, max_speed = NAN;
 };
@@ -83,14 +84,17 @@ class SeriesWriter {
  public:
   SeriesWriter(const fs::path& file, const std::vector<ProbeSpec>& probes) : out_(file) {
     out_ << "t,step,dt,kinetic,potential,internal,dissipated,wall_work,energy_residual,mass,momentum_x,momentum_y,"
-            "angular_momentum,outside_now,escaped_total,front_x,residual_height";
+            "angular_momentum,outside_now,escaped_total,front_x,residual_height,wall_work_force,wall_work_constraint,"
+            "crossings,crossed_particles,max_depth_over_dx,fluid_top";
     for (const auto& p : probes) out_ << ",probe_" << p.name;
     out_ << '\n' << std::setprecision(12);
   }
   void write(const SeriesRow& r) {
     out_ << r.t << ',' << r.step << ',' << r.dt << ',' << r.kinetic << ',' << r.potential << ',' << r.internal << ','
          << r.dissipated << ',' << r.wall_work << ',' << r.residual << ',' << r.mass << ',' << r.px << ',' << r.py << ','
-         << r.angular << ',' << r.outside_now << ',' << r.escaped_total << ',' << r.front_x << ',' << r.residual_height;
+         << r.angular << ',' << r.outside_now << ',' << r.escaped_total << ',' << r.front_x << ',' << r.residual_height << ','
+         << r.wall_work_force << ',' << r.wall_work_constraint << ',' << r.crossings << ',' << r.crossed_particles << ','
+         << r.max_depth_over_dx << ',' << r.fluid_top;
     for (double p : r.probes) out_ << ',' << p;
     out_ << '\n';
     out_.flush();  // a partial run keeps every row written so far
@@ -107,11 +111,16 @@ SeriesRow sample(Simulation& sim) {
   SeriesRow r{};
   r.t = sim.time(); r.step = sim.steps(); r.dt = sim.dt();
   r.kinetic = L.kinetic; r.potential = L.potential; r.internal = L.internal;
-  r.dissipated = L.dissipated; r.wall_work = L.wall_work; r.residual = L.residual();
+  r.dissipated = L.dissipated; r.wall_work = L.wall_work(); r.residual = L.residual();
+  r.wall_work_force = L.wall_work_force; r.wall_work_constraint = L.wall_work_constraint;
   r.mass = sim.total_mass();
   sim.momentum(r.px, r.py, r.angular);
   r.outside_now = sim.penetration().outside_now;
   r.escaped_total = sim.penetration().escaped_total;
+  r.crossings = sim.penetration().crossings;
+  r.crossed_particles = sim.penetration().crossed_particles;
+  r.max_depth_over_dx = sim.penetration().max_depth / s.physics.dx;
+  r.fluid_top = diagnostics::fluid_top(sim);
   r.front_x = diagnostics::front_x(sim);
   r.residual_height = diagnostics::residual_height(sim, s.residual_height.enabled ? s.residual_height.origin_x
                                                                                    : s.container->lower_left().x);
@@ -175,6 +184,48 @@ json validation(const Scenario& s, const std::vector<SeriesRow>& rows) {
   return v;
 }
 
+// The fair start's report and the early-time figures it is judged by (docs/metrics.md "Fair start"):
+// wall work from release to t = 0.1 s relative to E0, and how far the fluid's top rose above its
+// height at release in the first 0.3 s (a jet thrown up a wall by a start-up kick).
+json fair_start(const Simulation& sim, const std::vector<SeriesRow>& rows, double e0, double settle_seconds) {
+  const auto& st = sim.settle_report();
+  const double dx = sim.physics().dx;
+  json settle = {{"enabled", st.enabled}};
+  if (st.enabled) {
+    json gates = json::array();
+    for (const auto& g : sim.scenario().settle.gates)
+      gates.push_back(std::string(g.axis == 0 ? "x_" : "y_") + (g.side > 0 ? "max" : "min") + " of block " + std::to_string(g.block));
+    settle.update({{"duration_s", st.duration}, {"steps", st.steps}, {"ended_by", st.ended_by}, {"wall_seconds", settle_seconds},
+                   {"damping_time_s", sim.scenario().settle.damping_time}, {"gates", gates},
+                   {"kinetic_at_release_rel", finite_or_null(st.kinetic_at_release / e0)},
+                   {"kinetic_threshold_rel", finite_or_null(st.kinetic_threshold / e0)},
+                   {"wall_work_force_rel", finite_or_null(st.wall_work_force / e0)},
+                   {"wall_work_constraint_rel", finite_or_null(st.wall_work_constraint / e0)},
+                   {"crossings", st.crossings}, {"gate_corrections", st.gate_corrections},
+                   {"outside_at_release", st.outside_at_release},
+                   {"standoff_min_over_dx", finite_or_null(st.standoff_min / dx)},
+                   {"standoff_first_row_over_dx", finite_or_null(st.standoff_first_row / dx)}});
+  }
+  constexpr double kWorkWindow = 0.1, kRiseWindow = 0.3;
+  json early = {{"window_s", kWorkWindow}, {"rise_window_s", kRiseWindow}};
+  const SeriesRow* at = nullptr;
+  for (const auto& r : rows)
+    if (r.t >= kWorkWindow - 1e-12) { at = &r; break; }
+  if (at) {
+    early["wall_work_rel"] = finite_or_null(at->wall_work / e0);
+    early["wall_work_force_rel"] = finite_or_null(at->wall_work_force / e0);
+    early["wall_work_constraint_rel"] = finite_or_null(at->wall_work_constraint / e0);
+    early["at_s"] = at->t;
+  }
+  if (!rows.empty() && std::isfinite(rows.front().fluid_top)) {
+    double rise = -INFINITY;
+    for (const auto& r : rows)
+      if (r.t <= kRiseWindow + 1e-12 && std::isfinite(r.fluid_top)) rise = std::max(rise, r.fluid_top - rows.front().fluid_top);
+    early["top_rise_over_dx"] = finite_or_null(rise / dx);
+  }
+  return {{"settle", settle}, {"early", early}};
+}
+
 void progress(const Simulation& sim, double wall_seconds, double end) {
   const double frac = sim.time() / end;
   const double eta = frac > 0 ? wall_seconds * (1.0 - frac) / frac : 0.0;
@@ -203,7 +254,9 @@ int run_case(const RunOptions& opt) {
 
   auto treatment = plugin->create(params);
   Simulation sim(scenario, treatment);
-  sim.initialise();
+  const auto settle_start = std::chrono::steady_clock::now();
+  sim.initialise();  // includes the fair start (docs/core.md)
+  const double settle_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - settle_start).count();
   if (!opt.resume.empty()) {
     std::ifstream in(opt.resume);
     if (!in) throw InputError(opt.resume.string(), "cannot open the checkpoint", "check the path");
@@ -331,19 +384,25 @@ int run_case(const RunOptions& opt) {
       {"peak_memory_mb", peak_memory_mb()},
       {"dx", scenario.physics.dx},
       {"penetration", {{"escaped_total", sim.penetration().escaped_total}, {"outside_max", sim.penetration().outside_max},
-                       {"outside_final", sim.penetration().outside_now}}},
+                       {"outside_final", sim.penetration().outside_now}, {"crossings", sim.penetration().crossings},
+                       {"crossed_particles", sim.penetration().crossed_particles},
+                       {"max_depth_over_dx", sim.penetration().max_depth / scenario.physics.dx}}},
       {"mass", {{"initial", mass0}, {"final", sim.total_mass()}, {"removed_particles", 0}}},
       {"energy", {{"E0", L.e0}, {"kinetic", L.kinetic}, {"potential", L.potential}, {"internal", L.internal},
-                  {"dissipated", L.dissipated}, {"wall_work", L.wall_work}, {"residual", L.residual()}}},
+                  {"dissipated", L.dissipated}, {"wall_work", L.wall_work()}, {"wall_work_force", L.wall_work_force},
+                  {"wall_work_constraint", L.wall_work_constraint}, {"residual", L.residual()}}},
       {"drift", {{"mass_rel", finite_or_null((sim.total_mass() - mass0) / mass0)},
                  {"energy_mech_rel", finite_or_null((L.mechanical() - L.e0) / e0)},
                  {"energy_residual_rel", finite_or_null(L.residual() / e0)},
                  {"energy_residual_max_rel", finite_or_null(res_max / e0)},
+                 {"wall_work_force_rel", finite_or_null(L.wall_work_force / e0)},
+                 {"wall_work_constraint_rel", finite_or_null(L.wall_work_constraint / e0)},
                  {"momentum_x_rel", finite_or_null(px / p_scale)},
                  {"momentum_y_rel", finite_or_null(py / p_scale)},
                  {"momentum_x_abs_max_rel", finite_or_null(px_max / p_scale)},
                  {"momentum_scale", p_scale}}},
       {"symmetric", scenario.symmetric},
+      {"fair_start", fair_start(sim, rows, e0, settle_seconds)},
       {"validation", validation(scenario, rows)},
       {"boundary_summary", treatment->run_summary()},
       {"profile_seconds", {{"neighbours", prof.neighbours}, {"rates", prof.rates}, {"boundary", prof.boundary},

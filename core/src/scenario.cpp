@@ -1,6 +1,7 @@
 // Scenario loading: JSON syntax, --set overrides, strict validation with file + JSON path messages.
 #include "wallbench/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -160,6 +161,104 @@ void read_probes(Scenario& s, JsonReader& top, const std::string& where) {
   top.set_resolved("probes", resolved);
 }
 
+// Distance from `from` to the wall along the unit direction `dir`, by sphere tracing on the signed
+// distance (a step of the distance to the nearest wall can never cross it). 0 if `from` is not
+// strictly inside.
+double distance_to_wall_along(const geometry::Container& c, geometry::Point2 from, geometry::Point2 dir) {
+  const double limit = (c.upper_right() - c.lower_left()).norm();
+  double t = 0.0;
+  for (int k = 0; k < 1000 && t < limit; ++k) {
+    const double d = c.signed_distance(from + dir * t);
+    if (d <= 1e-9 * limit) return t;
+    t += d;
+  }
+  return std::min(t, limit);
+}
+
+// The fair start's gates. A block face gets a gate when the container does not hold it: the wall
+// lies farther out along the face's outward normal than gate_gap_fraction × the block's extent
+// across that face (largest gap over points along the face). The face looking up against gravity
+// is the free surface and never gets one.
+std::vector<GateFace> automatic_gates(const Scenario& s, double gap_fraction) {
+  std::vector<GateFace> gates;
+  const geometry::Point2 g{s.physics.gx, s.physics.gy};
+  const double gmag = g.norm();
+  for (std::size_t b = 0; b < s.fluid.size(); ++b) {
+    const auto& blk = s.fluid[b];
+    for (int axis = 0; axis < 2; ++axis)
+      for (int side : {-1, 1}) {
+        const geometry::Point2 normal = axis == 0 ? geometry::Point2{double(side), 0.0} : geometry::Point2{0.0, double(side)};
+        if (gmag > 0 && -normal.dot(g) / gmag > 0.5) continue;  // the free surface
+        const double position = axis == 0 ? (side > 0 ? blk.max.x : blk.min.x) : (side > 0 ? blk.max.y : blk.min.y);
+        const double lo = axis == 0 ? blk.min.y : blk.min.x, hi = axis == 0 ? blk.max.y : blk.max.x;
+        const double extent = axis == 0 ? blk.max.x - blk.min.x : blk.max.y - blk.min.y;
+        double gap = 0.0;
+        const int samples = 33;
+        for (int k = 0; k < samples; ++k) {
+          const double u = lo + (hi - lo) * (k + 0.5) / samples;
+          const geometry::Point2 at = axis == 0 ? geometry::Point2{position, u} : geometry::Point2{u, position};
+          gap = std::max(gap, distance_to_wall_along(*s.container, at, normal));
+        }
+        if (gap > gap_fraction * extent) gates.push_back({b, axis, side, position, gap});
+      }
+  }
+  return gates;
+}
+
+const char* face_name(int axis, int side) { return axis == 0 ? (side > 0 ? "x_max" : "x_min") : (side > 0 ? "y_max" : "y_min"); }
+
+void read_settle(Scenario& s, JsonReader& top) {
+  JsonReader st(top.raw("settle"), top.path("settle"));
+  // Off unless asked for (docs/core.md "Fair start" lists the open findings that keep it off by
+  // default); "auto": on when every block starts at rest under gravity (a thrown blob cannot be held).
+  const json& mode = st.raw("enabled");
+  bool at_rest = s.physics.gravity_magnitude() > 0;
+  for (const auto& b : s.fluid) at_rest = at_rest && b.velocity.norm() == 0.0 && b.angular_velocity == 0.0;
+  if (mode.is_null()) s.settle.enabled = false;
+  else if (mode.is_string() && mode.get<std::string>() == "auto") s.settle.enabled = at_rest;
+  else if (mode.is_boolean()) s.settle.enabled = mode.get<bool>();
+  else throw InputError(st.path("enabled"), "must be true, false or \"auto\"", "omit it for auto (on when the fluid starts at rest under gravity)");
+  const double H = s.physics.max_fall_height, c0 = s.physics.eos.c0;
+  // Critical damping of the column's lowest acoustic mode, ω = π c0/(2H): τ = 1/(2ω) = H/(π c0).
+  s.settle.damping_time = st.positive("damping_time", H / (M_PI * c0));
+  s.settle.kinetic_fraction = st.positive("kinetic_fraction", 1e-5);
+  s.settle.min_time = st.number("min_time", 10.0 * s.settle.damping_time);
+  s.settle.max_time = st.positive("max_time", 100.0 * s.settle.damping_time);
+  s.settle.gate_gap_fraction = st.positive("gate_gap_fraction", 0.25);
+  if (s.settle.min_time < 0 || s.settle.min_time > s.settle.max_time)
+    throw InputError(st.path("min_time"), "must lie in [0, max_time]", "omit it (10 damping times) or lower it below settle.max_time");
+  const json& gates = st.raw("gates");
+  if (gates.is_null() || (gates.is_string() && gates.get<std::string>() == "auto")) {
+    s.settle.gates = automatic_gates(s, s.settle.gate_gap_fraction);
+  } else if (gates.is_array()) {
+    for (std::size_t k = 0; k < gates.size(); ++k) {
+      JsonReader gr(gates[k], st.path("gates") + "/" + std::to_string(k));
+      const int block = gr.integer("block", 0);
+      const std::string face = gr.choice("face", "x_max", {"x_min", "x_max", "y_min", "y_max"});
+      gr.finish();
+      if (block < 0 || static_cast<std::size_t>(block) >= s.fluid.size())
+        throw InputError(gr.path("block"), "names no fluid block", "use an index below " + std::to_string(s.fluid.size()));
+      const auto& blk = s.fluid[block];
+      const int axis = face[0] == 'x' ? 0 : 1, side = face.substr(2) == "max" ? 1 : -1;
+      const double position = axis == 0 ? (side > 0 ? blk.max.x : blk.min.x) : (side > 0 ? blk.max.y : blk.min.y);
+      s.settle.gates.push_back({static_cast<std::size_t>(block), axis, side, position, NAN});
+    }
+  } else {
+    throw InputError(st.path("gates"), "must be \"auto\" or a list of {\"block\": i, \"face\": \"x_max\"}", "omit it for auto");
+  }
+  st.finish();
+  json resolved = st.resolved();
+  resolved["enabled"] = s.settle.enabled;
+  json faces = json::array();
+  for (const auto& g : s.settle.gates) {
+    json f = {{"block", g.block}, {"face", face_name(g.axis, g.side)}, {"position", g.position}};
+    if (std::isfinite(g.gap)) f["gap_to_wall"] = g.gap;
+    faces.push_back(f);
+  }
+  resolved["gates"] = faces;
+  top.set_resolved("settle", resolved);
+}
+
 }  // namespace
 
 Scenario load_scenario(const fs::path& file, const std::vector<std::string>& overrides, const std::string& boundary_override) {
@@ -260,6 +359,7 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
   t.finish();
   top.set_resolved("time", t.resolved());
   if (s.time.cfl > 1.0) throw InputError(t.path("cfl"), "a Courant number above 1 is unstable", "use 0.1–0.3");
+  read_settle(s, top);
 
   // Boundary choice.
   JsonReader bd(top.raw("boundary"), top.path("boundary"));

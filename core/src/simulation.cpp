@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
 
 #include "sph_rates.hpp"
 
@@ -38,8 +39,10 @@ void Simulation::place_fluid() {
   const geometry::Point2 g{ph.gx, ph.gy};
   const double gmag = g.norm();
   std::int64_t next_id = 0;
+  block_ids_.clear();
   for (std::size_t b = 0; b < scenario_.fluid.size(); ++b) {
     const auto& block = scenario_.fluid[b];
+    const std::int64_t first_id = next_id;
     const long nx = std::lround((block.max.x - block.min.x) / dx);
     const long ny = std::lround((block.max.y - block.min.y) / dx);
     const std::string where = scenario_.file.string() + ": /fluid/" + std::to_string(b);
@@ -71,6 +74,7 @@ void Simulation::place_fluid() {
         fluid_.mass.push_back(ph.fluid_mass);
         fluid_.id.push_back(next_id++);
       }
+    block_ids_.emplace_back(first_id, next_id);
   }
 }
 
@@ -95,17 +99,148 @@ void Simulation::initialise() {
   rates_now_->resize(n);
   rates_prev_->resize(n);
   vhx_.assign(n, 0.0); vhy_.assign(n, 0.0); rho_half_.assign(n, 0.0);
-  x_prev_ = fluid_.x; y_prev_ = fluid_.y;
   clearance_.assign(n, 0.0);
+  ref_x_ = fluid_.x; ref_y_ = fluid_.y;
   outside_.assign(n, 0);
   escaped_.assign(n, 0);
+  crossed_.assign(n, 0);
   sort_by_cell();
+  if (scenario_.settle.enabled) settle();
+  release();
+}
+
+// Clocks, counters, series and ledger start here: the state is evaluated afresh (the plugin's wall
+// particles keep the state they reached in the settle) and E0 is measured.
+void Simulation::release() {
+  time_ = 0.0;
+  steps_ = 0;
   evaluate_rates(0.0);
   std::swap(rates_now_, rates_prev_);
-  check_penetration(true);
+  penetration_ = PenetrationCount{};
+  std::fill(escaped_.begin(), escaped_.end(), 0);
+  std::fill(crossed_.begin(), crossed_.end(), 0);
+  check_penetration(true, false);
   measure_energy();
   ledger_.e0 = ledger_.mechanical();
-  ledger_.dissipated = ledger_.wall_work = 0.0;
+  ledger_.dissipated = ledger_.wall_work_force = ledger_.wall_work_constraint = 0.0;
+  profile_ = Profile{};
+}
+
+// The fair start (docs/core.md): the same procedure for every plugin. The fluid is held by its
+// container (under the plugin that runs) plus the scenario's gates, and damped (dv/dt = −v/τ) until
+// K < kinetic_fraction · M g H after min_time, or max_time. Then it is released at rest.
+void Simulation::settle() {
+  const auto& S = scenario_.settle;
+  const auto& ph = scenario_.physics;
+  settle_ = SettleReport{};
+  settle_.enabled = true;
+  settle_.kinetic_threshold = S.kinetic_fraction * total_mass() * ph.gravity_magnitude() * ph.max_fall_height;
+  // The particles of each gate, by id: the block's two outermost lattice rows on that face (one row
+  // of fixed particles lets the compressed fluid behind it squeeze through its gaps over a long
+  // settle; two rows, staggered by the fluid's own pressure, do not: Crespo et al. 2007 use two).
+  gate_rows_.assign(S.gates.size(), std::vector<char>(fluid_.size(), 0));
+  gate_x_.assign(fluid_.size(), 0.0);
+  gate_y_.assign(fluid_.size(), 0.0);
+  for (std::size_t i = 0; i < fluid_.size(); ++i) {
+    gate_x_[static_cast<std::size_t>(fluid_.id[i])] = fluid_.x[i];
+    gate_y_[static_cast<std::size_t>(fluid_.id[i])] = fluid_.y[i];
+  }
+  for (std::size_t k = 0; k < S.gates.size(); ++k) {
+    const auto& g = S.gates[k];
+    const double limit = g.position - g.side * 0.5 * ph.dx;
+    const auto [first, last] = block_ids_[g.block];
+    for (std::size_t i = 0; i < fluid_.size(); ++i) {
+      const double c = g.axis == 0 ? fluid_.x[i] : fluid_.y[i];
+      const bool outer_two_rows = std::abs(c - limit) < 0.25 * ph.dx || std::abs(c - (limit - g.side * ph.dx)) < 0.25 * ph.dx;
+      if (fluid_.id[i] >= first && fluid_.id[i] < last && outer_two_rows)
+        gate_rows_[k][static_cast<std::size_t>(fluid_.id[i])] = 1;
+    }
+  }
+  settling_ = true;
+  while (true) {
+    if (!advance()) {
+      settling_ = false;
+      throw std::runtime_error("the settle phase diverged at step " + std::to_string(steps_) + ", t = " + std::to_string(time_) +
+                               " s (the wall treatment cannot hold the fluid at rest; see docs/core.md \"Fair start\")");
+    }
+    measure_energy();
+    if (time_ >= S.min_time && ledger_.kinetic < settle_.kinetic_threshold) { settle_.ended_by = "kinetic"; break; }
+    if (time_ >= S.max_time) { settle_.ended_by = "time_limit"; break; }
+  }
+  settling_ = false;
+  settle_.duration = time_;
+  settle_.steps = steps_;
+  settle_.kinetic_at_release = ledger_.kinetic;
+  settle_.wall_work_force = ledger_.wall_work_force;
+  settle_.wall_work_constraint = ledger_.wall_work_constraint;
+  settle_.crossings = penetration_.crossings;
+  std::fill(fluid_.vx.begin(), fluid_.vx.end(), 0.0);
+  std::fill(fluid_.vy.begin(), fluid_.vy.end(), 0.0);
+  // The standoff the wall treatment holds the fluid at (exact distances of every particle).
+  const auto& c = *scenario_.container;
+  const std::size_t n = fluid_.size();
+  double least = INFINITY;
+  std::int64_t outside = 0;
+  std::vector<double> d(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    d[i] = c.signed_distance({fluid_.x[i], fluid_.y[i]});
+    least = std::min(least, d[i]);
+    outside += !c.inside({fluid_.x[i], fluid_.y[i]});
+  }
+  double row = 0.0;
+  int count = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (d[i] < least + 0.5 * ph.dx) { row += d[i]; ++count; }
+  settle_.standoff_min = least;
+  settle_.standoff_first_row = count ? row / count : NAN;
+  settle_.outside_at_release = outside;
+}
+
+// The settle's two core-owned actions. Each gate is the block's two outermost lattice rows on that
+// face (at face − dx/2 and − 3dx/2), held where they were placed, at rest, their density evolving
+// by continuity: fixed particles that the fluid behind them sees as neighbours, so their pressure
+// holds the column as a wall of dynamic boundary particles does (Crespo et al. 2007).
+// Measured alternatives (docs/core.md "Fair start"): a bare position clamp lets the fluid pile
+// onto the gate line (pairs closer than dx/4); one held row lets it squeeze through the row's gaps
+// over a long settle; rows held at their initial density leave the face in tension at release. A row
+// free to slide along the gate instead bunches where the wall treatment lifts the fluid (pairs
+// closer than dx/4 at the toe under Monaghan–Kos), and the release fires them off. A particle of
+// the block that still gets past the gate line is put back on it. Then every velocity is damped
+// exactly over the step, v ← v e^(−dt/τ).
+void Simulation::hold_at_gates_and_damp(double dt) {
+  const auto& S = scenario_.settle;
+  const double half_dx = 0.5 * scenario_.physics.dx;
+  const std::size_t n = fluid_.size();
+  std::int64_t held = 0;
+  for (std::size_t k = 0; k < S.gates.size(); ++k) {
+    const auto& g = S.gates[k];
+    const auto [first, last] = block_ids_[g.block];
+    const double limit = g.position - g.side * half_dx;
+    std::vector<double>& pos = g.axis == 0 ? fluid_.x : fluid_.y;
+    std::vector<double>& vel = g.axis == 0 ? fluid_.vx : fluid_.vy;
+    const auto& row = gate_rows_[k];
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::int64_t id = fluid_.id[i];
+      if (id < first || id >= last) continue;
+      const auto k_id = static_cast<std::size_t>(id);
+      if (row[k_id]) {
+        fluid_.x[i] = gate_x_[k_id];
+        fluid_.y[i] = gate_y_[k_id];
+        fluid_.vx[i] = fluid_.vy[i] = 0.0;
+      } else if (g.side * (pos[i] - limit) > 0.0) {
+        ++held;
+        pos[i] = limit;
+        if (g.side * vel[i] > 0.0) vel[i] = 0.0;
+      }
+    }
+  }
+  settle_.gate_corrections += held;
+  const double factor = std::exp(-dt / S.damping_time);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    fluid_.vx[i] *= factor;
+    fluid_.vy[i] *= factor;
+  }
 }
 
 void Simulation::sort_by_cell() {
@@ -117,7 +252,7 @@ void Simulation::sort_by_cell() {
   std::vector<int> sn;
   std::vector<char> sc;
   for (auto* v : {&fluid_.x, &fluid_.y, &fluid_.vx, &fluid_.vy, &fluid_.rho, &fluid_.p, &fluid_.c, &fluid_.mass,
-                  &clearance_, &rates_prev_->ax, &rates_prev_->ay, &rates_prev_->vax, &rates_prev_->vay,
+                  &clearance_, &ref_x_, &ref_y_, &rates_prev_->ax, &rates_prev_->ay, &rates_prev_->vax, &rates_prev_->vay,
                   &rates_prev_->drho, &rates_prev_->ddiff, &rates_prev_->mu_max, &rates_prev_->wall.ax,
                   &rates_prev_->wall.ay, &rates_prev_->wall.drho})
     permute(*v, order, sd);
@@ -175,7 +310,7 @@ double Simulation::choose_time_step() const {
     StepContext ctx{*scenario_.container, ph, time_, dt, steps_, nullptr};
     dt = std::min(dt, boundary_->max_time_step(ctx, fluid_));
   }
-  const double remaining = t.end - time_;
+  const double remaining = settling_ ? INFINITY : t.end - time_;
   if (remaining > 0 && dt > remaining) dt = remaining;
   else if (remaining > 0 && dt > 0.5 * remaining) dt = 0.5 * remaining;  // no sliver of a last step
   return dt;
@@ -210,7 +345,6 @@ bool Simulation::advance() {
       dD -= m * (r.vax[i] * mvx + r.vay[i] * mvy) * half + m * de * r.ddiff[i] * half;
       dW += m * (r.wall.ax[i] * mvx + r.wall.ay[i] * mvy) * half + m * de * r.wall.drho[i] * half;
       vhx_[i] = vhx; vhy_[i] = vhy; rho_half_[i] = rh;
-      x_prev_[i] = fluid_.x[i]; y_prev_[i] = fluid_.y[i];
       fluid_.x[i] += dt * vhx;
       fluid_.y[i] += dt * vhy;
       fluid_.vx[i] = vhx + half * ax;   // predicted v*(t_{n+1})
@@ -220,7 +354,7 @@ bool Simulation::advance() {
       fluid_.c[i] = eos.sound_speed(fluid_.rho[i]);
     }
     ledger_.dissipated += dD;
-    ledger_.wall_work += dW;
+    ledger_.wall_work_force += dW;
   }
   profile_.integrate += omp_get_wtime() - t0;
 
@@ -249,25 +383,32 @@ bool Simulation::advance() {
       bad = bad || !std::isfinite(vx + vy + rho + fluid_.x[i] + fluid_.y[i]) || rho <= 0.0;
     }
     ledger_.dissipated += dD;
-    ledger_.wall_work += dW;
+    ledger_.wall_work_force += dW;
   }
   profile_.integrate += omp_get_wtime() - t0;
 
   t0 = omp_get_wtime();
   StepContext ctx{*scenario_.container, ph, time_ + dt, dt, steps_, nullptr};
   if (stages_ & kStageAdvanceWall) boundary_->advance_wall_particles(ctx, wall_);
+  profile_.boundary += omp_get_wtime() - t0;
+  t0 = omp_get_wtime();
+  check_penetration(false, true);  // what the integrator did, before any correction
+  profile_.diagnostics += omp_get_wtime() - t0;
+  t0 = omp_get_wtime();
   if (stages_ & kStageConstraint) {
-    // The constraint corrects x and v only; its energy change (ΔK + ΔΦ) is wall work.
+    // The constraint corrects x and v only; its energy change (ΔK + ΔΦ) is wall work, booked apart.
     const double before = mechanical_energy_now();
     boundary_->constrain(ctx, fluid_);
-    ledger_.wall_work += mechanical_energy_now() - before;
+    ledger_.wall_work_constraint += mechanical_energy_now() - before;
   }
   profile_.boundary += omp_get_wtime() - t0;
+  if (settling_) hold_at_gates_and_damp(dt);
 
   time_ += dt;
   ++steps_;
   t0 = omp_get_wtime();
-  check_penetration(false);
+  if (stages_ & kStageConstraint) check_penetration(false, false);  // what is left after the correction
+  count_outside();
   profile_.diagnostics += omp_get_wtime() - t0;
   std::swap(rates_now_, rates_prev_);
   return !bad;
@@ -300,28 +441,63 @@ void Simulation::measure_energy() {
   ledger_.internal = u;
 }
 
-void Simulation::check_penetration(bool full) {
-  // Only particles that may have reached the wall are tested exactly: each keeps a lower bound on
-  // its distance to the wall (the last exact distance minus the distance moved since).
+// Tests exactly the particles whose clearance bound has run out (all if `full`), updating outside_
+// and the clearance; calls on_outside(i, depth) for each one found outside.
+template <class OnOutside>
+void Simulation::test_outside(bool full, OnOutside&& on_outside) {
   const std::size_t n = fluid_.size();
-  std::vector<std::uint32_t> recheck;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!full) clearance_[i] -= std::hypot(fluid_.x[i] - x_prev_[i], fluid_.y[i] - y_prev_[i]);
-    if (full || clearance_[i] <= 0.0) recheck.push_back(static_cast<std::uint32_t>(i));
-  }
   const auto& container = *scenario_.container;
-  for (std::uint32_t i : recheck) {
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!full && clearance_[i] - std::hypot(fluid_.x[i] - ref_x_[i], fluid_.y[i] - ref_y_[i]) > 0.0) continue;
     const geometry::Point2 p{fluid_.x[i], fluid_.y[i]};
-    const bool in = std::isfinite(p.x + p.y) && container.inside(p);
+    const bool finite = std::isfinite(p.x + p.y);
+    const bool in = finite && container.inside(p);
+    ref_x_[i] = p.x;
+    ref_y_[i] = p.y;
     outside_[i] = in ? 0 : 1;
     clearance_[i] = in ? container.signed_distance(p) : 0.0;
-    if (!in) escaped_[fluid_.id[i]] = 1;
+    if (!in) on_outside(i, finite ? std::max(0.0, -container.signed_distance(p)) : 0.0);
   }
+}
+
+// before_correction: the state the integrator produced (crossings); else the state after the
+// constraint stage (escapes). Without a constraint stage the first check is also the last.
+void Simulation::check_penetration(bool full, bool before_correction) {
+  if (before_correction) {
+    test_outside(full, [&](std::size_t i, double depth) {
+      ++penetration_.crossings;
+      auto& seen = crossed_[static_cast<std::size_t>(fluid_.id[i])];
+      penetration_.crossed_particles += !seen;
+      seen = 1;
+      penetration_.max_depth = std::max(penetration_.max_depth, depth);
+    });
+  } else {
+    test_outside(full, [](std::size_t, double) {});
+    count_outside();
+  }
+}
+
+void Simulation::count_outside() {
+  const std::size_t n = fluid_.size();
   std::int64_t now = 0;
-  for (std::size_t i = 0; i < n; ++i) now += outside_[i];
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!outside_[i]) continue;
+    ++now;
+    auto& seen = escaped_[static_cast<std::size_t>(fluid_.id[i])];
+    penetration_.escaped_total += !seen;
+    seen = 1;
+  }
   penetration_.outside_now = now;
   penetration_.outside_max = std::max(penetration_.outside_max, now);
-  penetration_.escaped_total = std::accumulate(escaped_.begin(), escaped_.end(), std::int64_t{0});
+}
+
+void Simulation::wall_force(double& fx, double& fy) const {
+  fx = fy = 0.0;
+  const auto& w = rates_prev_->wall;
+  for (std::size_t i = 0; i < fluid_.size(); ++i) {
+    fx += fluid_.mass[i] * w.ax[i];
+    fy += fluid_.mass[i] * w.ay[i];
+  }
 }
 
 double Simulation::total_mass() const { return std::accumulate(fluid_.mass.begin(), fluid_.mass.end(), 0.0); }
@@ -353,7 +529,7 @@ void unpack_rates(const nlohmann::json& j, Rates& r) {
 
 nlohmann::json Simulation::checkpoint() const {
   nlohmann::json j;
-  j["format"] = "wallbench-checkpoint-1";
+  j["format"] = "wallbench-checkpoint-2";
   j["time"] = time_; j["dt"] = dt_; j["steps"] = steps_;
   j["fluid"] = {{"x", fluid_.x}, {"y", fluid_.y}, {"vx", fluid_.vx}, {"vy", fluid_.vy}, {"rho", fluid_.rho},
                 {"mass", fluid_.mass}, {"id", fluid_.id}};
@@ -362,16 +538,27 @@ nlohmann::json Simulation::checkpoint() const {
                {"layer", wall_.layer}, {"source", wall_.source}};
   j["rates"] = pack_rates(*rates_prev_);
   j["clearance"] = clearance_;
+  j["clearance_ref_x"] = ref_x_;
+  j["clearance_ref_y"] = ref_y_;
   j["outside"] = std::vector<int>(outside_.begin(), outside_.end());
   j["escaped"] = std::vector<int>(escaped_.begin(), escaped_.end());
-  j["ledger"] = {{"dissipated", ledger_.dissipated}, {"wall_work", ledger_.wall_work}, {"e0", ledger_.e0}};
-  j["penetration"] = {{"outside_max", penetration_.outside_max}};
+  j["crossed"] = std::vector<int>(crossed_.begin(), crossed_.end());
+  j["ledger"] = {{"dissipated", ledger_.dissipated}, {"wall_work_force", ledger_.wall_work_force},
+                 {"wall_work_constraint", ledger_.wall_work_constraint}, {"e0", ledger_.e0}};
+  j["penetration"] = {{"outside_max", penetration_.outside_max}, {"crossings", penetration_.crossings},
+                      {"max_depth", penetration_.max_depth}};
+  j["settle"] = {{"enabled", settle_.enabled}, {"duration", settle_.duration}, {"steps", settle_.steps},
+                 {"ended_by", settle_.ended_by}, {"kinetic_at_release", settle_.kinetic_at_release},
+                 {"kinetic_threshold", settle_.kinetic_threshold}, {"wall_work_force", settle_.wall_work_force},
+                 {"wall_work_constraint", settle_.wall_work_constraint}, {"crossings", settle_.crossings},
+                 {"outside_at_release", settle_.outside_at_release}, {"standoff_min", settle_.standoff_min},
+                 {"standoff_first_row", settle_.standoff_first_row}, {"gate_corrections", settle_.gate_corrections}};
   j["boundary_state"] = boundary_->save_state();
   return j;
 }
 
 void Simulation::restore(const nlohmann::json& j) {
-  if (j.value("format", "") != "wallbench-checkpoint-1")
+  if (j.value("format", "") != "wallbench-checkpoint-2")
     throw InputError("checkpoint", "is not a wallbench checkpoint (format " + j.value("format", std::string("?")) + ")",
                      "pass a checkpoint.json written by `wallbench run`");
   time_ = j.at("time"); dt_ = j.at("dt"); steps_ = j.at("steps");
@@ -390,20 +577,37 @@ void Simulation::restore(const nlohmann::json& j) {
   rates_prev_->resize(n); rates_now_->resize(n);
   unpack_rates(j.at("rates"), *rates_prev_);
   j.at("clearance").get_to(clearance_);
+  j.at("clearance_ref_x").get_to(ref_x_);
+  j.at("clearance_ref_y").get_to(ref_y_);
   const auto out = j.at("outside").get<std::vector<int>>();
   const auto esc = j.at("escaped").get<std::vector<int>>();
+  const auto crs = j.at("crossed").get<std::vector<int>>();
   outside_.assign(out.begin(), out.end());
   escaped_.assign(esc.begin(), esc.end());
+  crossed_.assign(crs.begin(), crs.end());
   vhx_.assign(n, 0.0); vhy_.assign(n, 0.0); rho_half_.assign(n, 0.0);
-  x_prev_ = fluid_.x; y_prev_ = fluid_.y;
-  ledger_.dissipated = j.at("ledger").at("dissipated"); ledger_.wall_work = j.at("ledger").at("wall_work");
-  ledger_.e0 = j.at("ledger").at("e0");
-  penetration_.outside_max = j.at("penetration").at("outside_max");
+  const auto& led = j.at("ledger");
+  ledger_.dissipated = led.at("dissipated");
+  ledger_.wall_work_force = led.at("wall_work_force");
+  ledger_.wall_work_constraint = led.at("wall_work_constraint");
+  ledger_.e0 = led.at("e0");
+  const auto& pen = j.at("penetration");
+  penetration_.outside_max = pen.at("outside_max");
+  penetration_.crossings = pen.at("crossings");
+  penetration_.max_depth = pen.at("max_depth");
+  const auto& st = j.at("settle");
+  settle_.enabled = st.at("enabled"); settle_.duration = st.at("duration"); settle_.steps = st.at("steps");
+  settle_.ended_by = st.at("ended_by"); settle_.kinetic_at_release = st.at("kinetic_at_release");
+  settle_.kinetic_threshold = st.at("kinetic_threshold"); settle_.wall_work_force = st.at("wall_work_force");
+  settle_.wall_work_constraint = st.at("wall_work_constraint"); settle_.crossings = st.at("crossings");
+  settle_.outside_at_release = st.at("outside_at_release"); settle_.standoff_min = st.at("standoff_min");
+  settle_.standoff_first_row = st.at("standoff_first_row").is_number() ? st.at("standoff_first_row").get<double>() : NAN; settle_.gate_corrections = st.at("gate_corrections");
   boundary_->load_state(j.at("boundary_state"));
   std::int64_t now = 0;
   for (char o : outside_) now += o;
   penetration_.outside_now = now;
   penetration_.escaped_total = std::accumulate(escaped_.begin(), escaped_.end(), std::int64_t{0});
+  penetration_.crossed_particles = std::accumulate(crossed_.begin(), crossed_.end(), std::int64_t{0});
   measure_energy();
 }
 

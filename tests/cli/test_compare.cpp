@@ -198,17 +198,38 @@ TEST(Compare, BaselinePassesThenATighterBoundFails) {
             std::string::npos) << pass;
   EXPECT_EQ(pass.find("<failure"), std::string::npos) << pass;
 
-  // A bound tighter than what is measured is a regression: exit 1 and a failing JUnit case.
-  b["plugins"]["dynamic"]["max_escaped_total"] = -1;
-  b["plugins"]["dynamic"]["max_abs_energy_mech_rel"] = 0.0;
+  // The gate is "measured <= bound": bounds a hair below the measured figures are a regression (exit 1,
+  // a failing JUnit case each), bounds a hair above are not. The runs are deterministic (same
+  // threads, same input), so the figures of the first run repeat to the last bit (JSON keeps 17 digits).
+  const json measured = json::parse(slurp(out / "comparison.json")).at(0);
+  ASSERT_EQ(measured.at("boundary"), "dynamic");
+  const double escaped = measured.at("penetration").at("escaped_total").get<double>();
+  const double energy_mech = std::abs(measured.at("drift").at("energy_mech_rel").get<double>());
+  // A relative 1e-6 moves a bound off its figure and nowhere else; a zero figure (no particle has
+  // escaped at t = 0.05 s) needs an absolute step.
+  auto just_below = [](double m) { return m > 0 ? m * (1 - 1e-6) : -1e-12; };
+  auto just_above = [](double m) { return m > 0 ? m * (1 + 1e-6) : 1e-12; };
+  b["plugins"]["dynamic"]["max_escaped_total"] = just_below(escaped);
+  b["plugins"]["dynamic"]["max_abs_energy_mech_rel"] = just_below(energy_mech);
   std::ofstream(baseline) << b.dump(2);
   r = wallbench(concat(base_args, {"--baseline", baseline.string(), "--junit", (dir / "fail.xml").string()}), dir);
   EXPECT_EQ(r.code, 1) << r.out << r.err;
   EXPECT_NE(r.out.find("FAIL dynamic escaped_total"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("FAIL dynamic energy_mech_rel"), std::string::npos) << r.out;
   const std::string fail = slurp(dir / "fail.xml");
   EXPECT_NE(fail.find("name=\"escaped_total\" time=\"0\">\n      <failure"), std::string::npos) << fail;
   EXPECT_NE(fail.find("name=\"energy_mech_rel\" time=\"0\">\n      <failure"), std::string::npos) << fail;
   EXPECT_NE(fail.find("failures=\"2\""), std::string::npos) << fail;
+
+  b["plugins"]["dynamic"]["max_escaped_total"] = just_above(escaped);
+  b["plugins"]["dynamic"]["max_abs_energy_mech_rel"] = just_above(energy_mech);
+  std::ofstream(baseline) << b.dump(2);
+  r = wallbench(concat(base_args, {"--baseline", baseline.string(), "--junit", (dir / "edge.xml").string()}), dir);
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  const std::string edge = slurp(dir / "edge.xml");
+  EXPECT_NE(edge.find("name=\"escaped_total\" time=\"0\">\n      <system-out>"), std::string::npos) << edge;
+  EXPECT_NE(edge.find("name=\"energy_mech_rel\" time=\"0\">\n      <system-out>"), std::string::npos) << edge;
+  EXPECT_EQ(edge.find("<failure"), std::string::npos) << edge;
 
   // A status the baseline does not allow is a regression too (the case is killed by a timeout).
   b = json::parse(slurp(baseline));
@@ -233,17 +254,17 @@ TEST(Compare, TimedOutCaseIsReportedAndTheComparisonCompletes) {
   EXPECT_LT(seconds, 60.0);
   const json rows = json::parse(slurp(out / "comparison.json"));
   ASSERT_FALSE(rows.empty());
+  EXPECT_EQ(rows.size(), plugin_names(dir).size()) << "every plugin gets its row";
   bool saw_dynamic = false;
   for (const auto& row : rows) {
-    const std::string status = row.at("status");
-    // 1000 s of dam break cannot finish in 1 s: every case is stopped by the timeout (or by its own
-    // divergence first); none is missing or "interrupted".
-    EXPECT_TRUE(status == "timeout" || status == "diverged" || status == "crashed") << row.dump();
-    if (row.at("boundary") == "dynamic") {
-      saw_dynamic = true;
-      EXPECT_EQ(status, "timeout");
-      EXPECT_NE(row["driver"]["note"].get<std::string>().find("--case-timeout"), std::string::npos);
-    }
+    // 1000 s of dam break cannot finish in 1 s, and no bundled plugin diverges at dx = 0.1 within
+    // the few simulated seconds that 1 s of wall clock reaches (run without a timeout, each one
+    // passes 20 s of it without diverging): every case must be killed by the timeout. "diverged",
+    // "crashed", "failed" or "interrupted" would each be a bug, in a plugin or in the driver.
+    EXPECT_EQ(row.at("status"), "timeout") << row.dump();
+    EXPECT_NE(row["driver"]["note"].get<std::string>().find("--case-timeout"), std::string::npos) << row.dump();
+    EXPECT_GE(row["driver"]["elapsed_s"].get<double>(), 1.0) << "not killed before its time: " << row.dump();
+    saw_dynamic = saw_dynamic || row.at("boundary") == "dynamic";
   }
   EXPECT_TRUE(saw_dynamic);
   const std::string md = slurp(out / "comparison.md");

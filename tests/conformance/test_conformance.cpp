@@ -514,7 +514,9 @@ TEST_P(Conformance, CheckpointResume) {
   record(name(), "checkpoint_max_rel_difference", worst, cmd);
   EXPECT_LE(worst, 1e-12) << name() << ": the resumed run differs from the uninterrupted one (state not in save_state()?)";
   EXPECT_EQ(a.penetration().escaped_total, b.penetration().escaped_total);
-  EXPECT_NEAR(a.ledger().wall_work, b.ledger().wall_work, 1e-12 * std::max(1.0, std::abs(a.ledger().e0)));
+  EXPECT_NEAR(a.ledger().wall_work_force, b.ledger().wall_work_force, 1e-12 * std::max(1.0, std::abs(a.ledger().e0)));
+  EXPECT_NEAR(a.ledger().wall_work_constraint, b.ledger().wall_work_constraint, 1e-12 * std::max(1.0, std::abs(a.ledger().e0)));
+  EXPECT_EQ(a.penetration().crossings, b.penetration().crossings);
   EXPECT_NEAR(a.ledger().dissipated, b.ledger().dissipated, 1e-12 * std::max(1.0, std::abs(a.ledger().e0)));
 }
 

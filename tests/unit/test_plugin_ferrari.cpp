@@ -59,6 +59,67 @@ double fluid_normal_force(const Case& s, std::size_t i, double nx, double ny) {
   }
   return f;
 }
+
+// The header's first-row figure computed from its formula, not by the plugin. A particle at height
+// d = dx/2 above a flat wall (y = 0) with markers at x_w = kΔs: each marker gives the ghost
+// x_G = 2x_w − x_i with weight ω = 2Δs/dx, pushing i off the wall with 2 m p/ρ² S,
+// S = Σ_G ω (x_i − x_G)·n (−W′(r_iG)/r_iG). Written per unit marker arc, S = Σ_k Δs g(x_i − kΔs) with
+//   g(s) = (2/dx) · 2d · (−W′(r)/r),  r = 2√(s² + d²),   s = (x_i − x_w) along the wall,
+// i.e. the trapezoid rule of step Δs for the row integral S_∞ = ∫ g ds, which does not depend on Δs.
+// g vanishes for |s| ≥ s_max = √(h² − d²) (ghost beyond 2h), which is exactly the plugin's reach
+// |x_i − x_w| < h, so the plugin keeps every ghost of this sum.
+double ghost_row_integrand(const Kernel& k, double dx, double s) {
+  const double d = 0.5 * dx, gy = 2.0 * d, r = 2.0 * std::hypot(s, d);
+  return (2.0 / dx) * gy * (-k.dw_dr(r) / r);
+}
+double ghost_row_reach(const Kernel& k, double dx) { return std::sqrt(k.h * k.h - 0.25 * dx * dx); }
+
+// 2 dx³ S of the ghost row of markers spaced Δs, for a particle at x_along (markers at kΔs).
+double first_row_figure(const Kernel& k, double dx, double marker_spacing, double x_along) {
+  const double reach = ghost_row_reach(k, dx);
+  double S = 0;
+  for (long m = static_cast<long>(std::floor((x_along - reach) / marker_spacing));
+       m <= static_cast<long>(std::ceil((x_along + reach) / marker_spacing)); ++m)
+    S += marker_spacing * ghost_row_integrand(k, dx, x_along - m * marker_spacing);
+  return 2.0 * dx * dx * dx * S;
+}
+
+// 2 dx³ S_∞, the limit of fine markers: composite Simpson over the support of g. g is C² with a jump
+// in g‴ only at ±s_max (W′ ∝ (1 − q/2)³ for Wendland C2), so 4000 panels leave ~1e-10 relative.
+double first_row_figure_continuum(const Kernel& k, double dx) {
+  const int n = 4000;
+  const double a = -ghost_row_reach(k, dx), step = -2.0 * a / n;
+  double sum = 0;
+  for (int i = 0; i <= n; ++i) {
+    const double g = ghost_row_integrand(k, dx, a + i * step);
+    sum += (i == 0 || i == n) ? g : (i % 2 ? 4 * g : 2 * g);
+  }
+  return 2.0 * dx * dx * dx * sum * step / 3.0;
+}
+
+// Bound of the trapezoid error |Σ_k Δs g(a + kΔs) − ∫g| for this compactly supported g (Euler–Maclaurin
+// with the periodic Bernoulli function B̃₃, |B̃₃| ≤ √3/36; the end terms vanish with g, g′, g″):
+//   |E| ≤ Δs³ (√3/216) ∫|g‴| ds,
+// valid because g″ is continuous (Wendland C2; the cubic spline's W″ jumps and would need the Δs² form).
+// ∫|g‴| by a midpoint sum of the 5-point third difference (step e = 1e-3 dx: its error is O(e²), and at
+// the two jumps of g‴ it only smooths over 4e), returned as 2 dx³ E so it compares with the figures.
+double first_row_quadrature_error_bound(const Kernel& k, double dx, double marker_spacing) {
+  const int n = 4000;
+  const double reach = ghost_row_reach(k, dx), step = 2.0 * reach / n, e = 1e-3 * dx;
+  double integral = 0;
+  for (int i = 0; i < n; ++i) {
+    const double s = -reach + (i + 0.5) * step;
+    auto g = [&](double t) { return ghost_row_integrand(k, dx, t); };
+    integral += std::abs((g(s + 2 * e) - 2 * g(s + e) + 2 * g(s - e) - g(s - 2 * e)) / (2 * e * e * e)) * step;
+  }
+  return 2.0 * dx * dx * dx * std::pow(marker_spacing, 3) * std::sqrt(3.0) / 216.0 * integral;
+}
+
+// 2 dx³ S as the plugin produced it: ay = 2 m p/ρ² S at rest (no viscosity, Rusanov ≡ 0).
+double plugin_first_row_figure(const Case& s, std::size_t i, double p) {
+  const double rho = s.fluid.rho[i], m = s.fluid.mass[i], dx = s.ph.dx;
+  return 2.0 * dx * dx * dx * s.out.ay[i] * rho * rho / (2.0 * m * p);
+}
 }  // namespace
 
 TEST(Ferrari, MirroredRowCompletesTheNormalGradientOfAFlatWall) {
@@ -87,10 +148,28 @@ TEST(Ferrari, LiteralFullMassPerWallParticleSuppliesAboutHalf) {
 }
 
 TEST(Ferrari, IndependentOfWallParticleSpacing) {
-  const auto a = run(0.0, {}, 5000.0), b = run(0.0, {{"spacing", 0.5}}, 5000.0);
-  double sa = 0, sb = 0;  // bottom-row total normal wall force (away from corners)
-  for (int i = 4; i < 16; ++i) { sa += a.out.ay[i]; sb += b.out.ay[i]; }
-  EXPECT_NEAR(sb / sa, 1.0, 0.2);  // quadrature of the ghost row: 13 % at spacing dx vs dx/2 (measured)
+  // The marker spacing Δs only changes the quadrature of one spacing-independent row integral S_∞
+  // (first_row_figure): at Δs = dx the ghost row (spacing 2dx) under-resolves the kernel, finer
+  // markers converge to S_∞. The lattice (x_i = (i + ½)dx) sits midway between markers at Δs = dx and
+  // above one at dx/2 and dx/4.
+  const double p = 5000.0;
+  for (double spacing : {1.0, 0.5, 0.25}) {
+    const auto s = run(0.0, {{"spacing", spacing}}, p);
+    ASSERT_EQ(s.ph.kernel.type, Kernel::Type::wendland_c2);  // the error bound needs g″ continuous
+    const double dx = s.ph.dx, marker_spacing = spacing * dx;
+    const double continuum = first_row_figure_continuum(s.ph.kernel, dx);
+    const double quadrature_bound = first_row_quadrature_error_bound(s.ph.kernel, dx, marker_spacing);
+    for (std::size_t i = 4; i < 16; ++i) {  // bottom row, away from the corners
+      const double plugin = plugin_first_row_figure(s, i, p);
+      // The plugin evaluates the same finite sum over the same ghosts as first_row_figure: only
+      // round-off separates them (marker positions from the arc-length sampler and the p/ρ² factors
+      // carry a few ulp, ~1e-15 relative), so 1e-12 catches any change of a weight or a ghost.
+      const double lattice = first_row_figure(s.ph.kernel, dx, marker_spacing, s.fluid.x[i]);
+      EXPECT_NEAR(plugin, lattice, 1e-12 * lattice) << "spacing " << spacing << " i=" << i;
+      // and the spacing dependence is no larger than the trapezoid error bound of that sum.
+      EXPECT_LE(std::abs(plugin - continuum), quadrature_bound) << "spacing " << spacing << " i=" << i;
+    }
+  }
 }
 
 TEST(Ferrari, DensityRateZeroAtRestPositiveWhenApproaching) {
@@ -104,15 +183,18 @@ TEST(Ferrari, DensityRateZeroAtRestPositiveWhenApproaching) {
 // The header's derivation of the bottom-pressure excess: the wall force on a first-row particle at
 // uniform p is 2 m p/ρ² S, and holding a column needs 2 dx³ S = 1. A first-row particle midway
 // between markers (this lattice: particles at (i + ½)dx, markers at k dx) has its ghosts at odd
-// multiples of dx along the wall with ω = 2; an independent lattice sum (Wendland C2, h = 1.3 dx,
-// offsets ±1, ±3, …, ±15 dx, at normal distance dx) gives 2 dx³ S = 0.7401, so p_1 = 1.35 ρgH there.
+// multiples of dx along the wall with ω = 2; the header quotes 2 dx³ S = 0.74 there (p_1 = 1.35 ρgH).
 TEST(Ferrari, FirstRowSuppliesThreeQuartersOfTheColumnForce) {
   const double p = 5000.0;
   const auto s = run(0.0, {}, p);
-  const double rho = s.fluid.rho[0], m = s.fluid.mass[0], dx = s.ph.dx;
+  const double dx = s.ph.dx;
   for (std::size_t i = 4; i < 16; ++i) {  // away from the corners
-    const double S = s.out.ay[i] * rho * rho / (2.0 * m * p);
-    EXPECT_NEAR(2.0 * dx * dx * dx * S, 0.7401, 2e-3) << i;
+    // Same ghosts, same sum as the plugin (first_row_figure): only round-off (~1e-15 relative)
+    // separates them, see IndependentOfWallParticleSpacing.
+    const double expected = first_row_figure(s.ph.kernel, dx, dx, s.fluid.x[i]);
+    EXPECT_NEAR(plugin_first_row_figure(s, i, p), expected, 1e-12 * expected) << i;
+    // The header's figure is given to two digits.
+    EXPECT_NEAR(expected, 0.74, 0.005) << i;
   }
   EXPECT_EQ(s.out.ay[20 + 10], 0.0);  // the second row (d = 1.5 dx > h) has no ghost
 }

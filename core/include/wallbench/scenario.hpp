@@ -30,6 +30,27 @@ struct TimeSettings {
   double checkpoint_at = -1.0;    // s; write a checkpoint when reached (< 0: never)
 };
 
+// The fair start (docs/core.md "Fair start"): before t = 0 the fluid is brought to rest against the
+// wall treatment that runs, held by its container plus temporary gates on the block faces the
+// container does not hold, with velocity damping, until its kinetic energy is negligible. Every
+// plugin gets this same procedure; clocks, counters and the ledger start at release.
+struct GateFace {
+  std::size_t block = 0;   // fluid block index
+  int axis = 0;            // 0: the face is x = const, 1: y = const
+  int side = 1;            // +1: the block's max face (outward normal +axis), −1: its min face
+  double position = 0.0;   // the face's coordinate (m)
+  double gap = 0.0;        // distance from the face to the wall along the outward normal (m)
+};
+struct SettleSettings {
+  bool enabled = false;
+  double damping_time = 0.0;      // τ of the damping dv/dt = −v/τ (s)
+  double kinetic_fraction = 1e-5; // release when K < kinetic_fraction · M g H
+  double min_time = 0.0;          // s; the criterion is not tested before
+  double max_time = 0.0;          // s; release here at the latest (reported)
+  double gate_gap_fraction = 0.25;
+  std::vector<GateFace> gates;
+};
+
 struct ProbeSpec {
   std::string name;
   geometry::Point2 point;
@@ -64,6 +85,7 @@ struct Scenario {
   bool hydrostatic_initial_density = true;
   Physics physics;
   TimeSettings time;
+  SettleSettings settle;
   std::string boundary_name;              // default boundary (CLI --boundary overrides)
   nlohmann::json boundary_params;         // object or null
   std::vector<std::filesystem::path> plugin_files;  // "plugins": explicit libraries

@@ -20,26 +20,53 @@ namespace wallbench {
 
 namespace detail { struct Rates; }
 
-// The energy ledger (DESIGN.md "Metrics"): residual = K + Φ + U + D − W − E0.
+// The energy ledger (docs/core.md "Energy ledger"): residual = K + Φ + U + D − W − E0, with the wall
+// work W booked in two parts so that a reader can tell a force from a correction:
+//   W_force       ∫ power of the wall terms and of the wall particles on the fluid;
+//   W_constraint  Σ (ΔK + ΔΦ) of the constraint stage (geometric corrections, run-away returns).
 struct EnergyLedger {
   double kinetic = 0, potential = 0, internal = 0;   // current K, Φ, U (J per m of depth)
   double dissipated = 0;   // D: ∫ artificial-viscosity dissipation (+ δ-SPH diffusion if on)
-  double wall_work = 0;    // W: ∫ power of every wall term on the fluid + constraint energy changes
-  double e0 = 0;           // initial K + Φ + U
+  double wall_work_force = 0;
+  double wall_work_constraint = 0;
+  double e0 = 0;           // K + Φ + U at release
+  double wall_work() const { return wall_work_force + wall_work_constraint; }
   double mechanical() const { return kinetic + potential + internal; }
-  double residual() const { return kinetic + potential + internal + dissipated - wall_work - e0; }
+  double residual() const { return kinetic + potential + internal + dissipated - wall_work() - e0; }
 };
 
+// Penetration (docs/metrics.md). `outside_*` and `escaped_total` count what is outside after the
+// plugin's constraint stage; `crossings` (particle-steps), `crossed_particles` (distinct) and
+// `max_depth` (m) count what the integrator put outside BEFORE any correction, so a correction
+// can never hide a crossing.
 struct PenetrationCount {
   std::int64_t outside_now = 0, outside_max = 0, escaped_total = 0;
+  std::int64_t crossings = 0, crossed_particles = 0;
+  double max_depth = 0.0;
 };
 
+// What the fair start did (docs/core.md "Fair start"); all energies in J per m of depth.
+struct SettleReport {
+  bool enabled = false;
+  double duration = 0.0;             // simulated settle time (s)
+  std::int64_t steps = 0;
+  std::string ended_by;              // "kinetic" (criterion met) or "time_limit"
+  double kinetic_at_release = 0.0;   // K just before release (then set to 0)
+  double kinetic_threshold = 0.0;    // kinetic_fraction · M g H
+  double wall_work_force = 0.0, wall_work_constraint = 0.0;   // booked during the settle
+  std::int64_t crossings = 0;        // particle-steps outside before correction, during the settle
+  std::int64_t outside_at_release = 0;
+  double standoff_min = 0.0;         // least fluid–wall distance at release (m)
+  double standoff_first_row = 0.0;   // mean distance of the wall-nearest row at release (m)
+  std::int64_t gate_corrections = 0; // particle-steps in which a particle behind a gate row got past it
+};
 class Simulation {
  public:
   Simulation(const Scenario& scenario, std::shared_ptr<BoundaryTreatment> boundary);
   ~Simulation();
 
-  // Places the fluid, sets up the boundary, evaluates the initial rates and E0.
+  // Places the fluid, sets up the boundary, runs the fair start (scenario.settle) when enabled, and
+  // evaluates the rates and E0 at release. Throws std::runtime_error if the settle diverges.
   void initialise();
   // One time step. Returns false when the state became non-finite (the run diverged).
   bool advance();
@@ -51,6 +78,12 @@ class Simulation {
   const WallParticles& wall() const { return wall_; }
   const EnergyLedger& ledger() const { return ledger_; }
   const PenetrationCount& penetration() const { return penetration_; }
+  const SettleReport& settle_report() const { return settle_; }
+  // Σ_i m_i a_wall,i at the last evaluation: the total force of the wall on the fluid (N per m).
+  void wall_force(double& fx, double& fy) const;
+  // Distance of fluid particle i (current order) to the wall at its last exact test; a lower bound
+  // on its distance now (0 if outside).
+  double clearance(std::size_t i) const { return clearance_[i]; }
   const Scenario& scenario() const { return scenario_; }
   const Physics& physics() const { return scenario_.physics; }
   const BoundaryTreatment& boundary() const { return *boundary_; }
@@ -78,7 +111,12 @@ class Simulation {
   double choose_time_step() const;
   void update_eos();
   void sort_by_cell();
-  void check_penetration(bool full);
+  void settle();
+  void release();
+  void hold_at_gates_and_damp(double dt);
+  template <class OnOutside> void test_outside(bool full, OnOutside&& on_outside);
+  void check_penetration(bool full, bool before_correction);
+  void count_outside();
   double mechanical_energy_now() const;
 
   Scenario scenario_;
@@ -90,10 +128,17 @@ class Simulation {
   NeighbourGrid fluid_grid_, wall_grid_;
   bool wall_grid_built_ = false;
   std::vector<double> vhx_, vhy_, rho_half_;   // v and ρ at the half step
-  std::vector<double> x_prev_, y_prev_;        // positions at the start of the step
-  std::vector<double> clearance_;              // lower bound on distance to the wall (penetration check)
+  // Penetration check: the exact distance to the wall at a reference position; the distance now is
+  // at least clearance − |x − x_ref| (the distance function is 1-Lipschitz), so only particles
+  // whose bound reaches 0 are tested exactly.
+  std::vector<double> clearance_, ref_x_, ref_y_;
   std::vector<char> outside_;                  // per particle (current order)
-  std::vector<char> escaped_;                  // per particle id
+  std::vector<char> escaped_, crossed_;        // per particle id
+  std::vector<std::pair<std::int64_t, std::int64_t>> block_ids_;   // [first, last) id of each fluid block
+  SettleReport settle_;
+  std::vector<std::vector<char>> gate_rows_;   // per gate, per id: the fixed row of the fair start
+  std::vector<double> gate_x_, gate_y_;   // per id: where the gate rows are held
+  bool settling_ = false;
   EnergyLedger ledger_;
   PenetrationCount penetration_;
   Profile profile_;
