@@ -39,24 +39,6 @@ double probe_pressure(const Simulation& sim, double px, double py, double radius
   return den > 0 ? num / den : NAN;
 }
 
-double bottom_pressure(const Simulation& sim, double x_min, double x_max) {
-  const auto& f = sim.fluid();
-  const auto& ph = sim.physics();
-  const double bottom = sim.scenario().container->lowest_height({ph.gx, ph.gy});
-  double p = 0, height = 0;
-  int count = 0;
-  for (std::size_t i = 0; i < f.size(); ++i) {
-    const double above = f.y[i] - bottom;
-    if (above < 1.5 * ph.dx && f.x[i] >= x_min && f.x[i] <= x_max) {
-      p += f.p[i];
-      height += above;
-      ++count;
-    }
-  }
-  if (count == 0) return NAN;
-  return p / count + ph.eos.rho0 * ph.gravity_magnitude() * height / count;
-}
-
 double fluid_top(const Simulation& sim) {
   const auto& f = sim.fluid();
   const auto& ph = sim.physics();

@@ -17,6 +17,8 @@
 #include <sstream>
 
 #include "wallbench/diagnostics.hpp"
+#include "wallbench/field_validation.hpp"
+#include "wallbench/pressure_sensor.hpp"
 #include "wallbench/geometry/version.hpp"
 #include "wallbench/host/plugin_host.hpp"
 #include "wallbench/output.hpp"
@@ -77,7 +79,9 @@ struct SeriesRow {
   std::int64_t step, outside_now, escaped_total, crossings, crossed_particles;
   double max_depth_over_dx, fluid_top, front_x, residual_height;
   std::vector<double> probes;
-  double bottom_pressure = NAN, max_speed = NAN;
+  double max_speed = NAN;
+  bool hydrostatic_sampled = false;
+  field_validation::HydrostaticFieldSample hydrostatic;
 };
 
 class SeriesWriter {
@@ -104,6 +108,31 @@ class SeriesWriter {
   std::ofstream out_;
 };
 
+// The probe's face average now (wallbench/pressure_sensor.hpp), tangent from the wall at the point.
+double sensor_reading(const Simulation& sim, const ProbeSpec& p) {
+  const auto& f = sim.fluid();
+  const FluidArraysView view{f.x.data(), f.y.data(), f.mass.data(), f.rho.data(), f.p.data(), &sim.fluid_grid()};
+  const auto tangent = sim.scenario().container->closest(p.point).tangent;
+  return face_average(p, tangent, view, sim.physics().kernel.type).value;
+}
+
+// The pressure field at rest (docs/metrics.md "Hydrostatic field"): interior profile, wall load,
+// near-wall row, from exact wall distances.
+field_validation::HydrostaticFieldSample hydrostatic_sample(const Simulation& sim) {
+  const auto& f = sim.fluid();
+  const auto& s = sim.scenario();
+  const auto& ph = sim.physics();
+  std::vector<double> clearance(f.size());
+  for (std::size_t i = 0; i < f.size(); ++i) clearance[i] = s.container->signed_distance({f.x[i], f.y[i]});
+  field_validation::HydrostaticInput in;
+  in.bottom = s.container->lowest_height({ph.gx, ph.gy});
+  in.gx = ph.gx; in.gy = ph.gy; in.rho0 = ph.eos.rho0; in.dx = ph.dx; in.support = ph.kernel.support();
+  in.x_min = s.hydrostatic.x_min; in.x_max = s.hydrostatic.x_max;
+  sim.wall_force(in.wall_fx, in.wall_fy);
+  in.fluid_mass = sim.total_mass();
+  return field_validation::hydrostatic_field(field_validation::FluidFieldView(f.x, f.y, f.p, clearance), in);
+}
+
 SeriesRow sample(Simulation& sim) {
   sim.measure_energy();
   const auto& s = sim.scenario();
@@ -124,29 +153,36 @@ SeriesRow sample(Simulation& sim) {
   r.front_x = diagnostics::front_x(sim);
   r.residual_height = diagnostics::residual_height(sim, s.residual_height.enabled ? s.residual_height.origin_x
                                                                                    : s.container->lower_left().x);
-  for (const auto& p : s.probes) r.probes.push_back(diagnostics::probe_pressure(sim, p.point.x, p.point.y, p.radius));
+  for (const auto& p : s.probes) r.probes.push_back(sensor_reading(sim, p));
   if (s.hydrostatic.enabled) {
-    r.bottom_pressure = diagnostics::bottom_pressure(sim, s.hydrostatic.x_min, s.hydrostatic.x_max);
     r.max_speed = diagnostics::max_speed(sim);
+    if (r.t >= s.hydrostatic.settle_time) {
+      r.hydrostatic = hydrostatic_sample(sim);
+      r.hydrostatic_sampled = true;
+    }
   }
   return r;
 }
 
 json finite_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
-json validation(const Scenario& s, const std::vector<SeriesRow>& rows) {
+json validation(const Scenario& s, const std::vector<SeriesRow>& rows, const std::vector<SensorSampler>& sensors) {
   json v = json::object();
   const double g = s.physics.gravity_magnitude();
   if (s.surge_front.enabled) {
     const auto& sf = s.surge_front;
-    const double n2 = 2.0;  // Martin & Moyce's n² = 2 column: T = t·√(n² g / a)
+    const double n2 = sf.column_height / sf.column_width;  // Martin & Moyce: column n²a high, a wide; T = t·√(n² g / a)
     std::vector<std::pair<double, double>> curve;
     for (const auto& r : rows)
       if (std::isfinite(r.front_x)) curve.emplace_back(r.t * std::sqrt(n2 * g / sf.column_width), (r.front_x - sf.origin_x) / sf.column_width);
-    const auto e = diagnostics::compare_curve(curve, sf.reference.points, sf.t_max_nondim);
+    const auto e = field_validation::fit_front(curve, sf.reference.points, sf.t_max_nondim);
     v["surge_front"] = {{"rms_error_Z", finite_or_null(e.rms)}, {"max_error_Z", finite_or_null(e.max)}, {"points", e.points},
-                        {"T_max", sf.t_max_nondim}, {"column_width", sf.column_width}, {"origin_x", sf.origin_x},
-                        {"reference", sf.reference.source}, {"reference_file", sf.reference.file}};
+                        {"time_shift_T", finite_or_null(e.time_shift)}, {"rms_error_Z_shifted", finite_or_null(e.rms_shifted)},
+                        {"points_shifted", e.points_shifted}, {"slope_dZdT", finite_or_null(e.slope_sim_at_ref)},
+                        {"slope_dZdT_reference", finite_or_null(e.slope_ref)},
+                        {"window_T", {finite_or_null(e.window_T_lo), finite_or_null(e.window_T_hi)}}, {"n2", n2},
+                        {"T_max", sf.t_max_nondim}, {"column_width", sf.column_width}, {"column_height", sf.column_height},
+                        {"origin_x", sf.origin_x}, {"reference", sf.reference.source}, {"reference_file", sf.reference.file}};
   }
   if (s.residual_height.enabled) {
     const auto& rh = s.residual_height;
@@ -158,26 +194,29 @@ json validation(const Scenario& s, const std::vector<SeriesRow>& rows) {
   }
   if (s.hydrostatic.enabled) {
     const auto& hs = s.hydrostatic;
-    double p = 0, vmax = 0;
-    int count = 0;
+    double vmax = 0;
+    std::vector<field_validation::HydrostaticFieldSample> samples;
     for (const auto& r : rows)
-      if (r.t >= hs.settle_time && std::isfinite(r.bottom_pressure)) { p += r.bottom_pressure; vmax = std::max(vmax, r.max_speed); ++count; }
-    const double expected = s.physics.eos.rho0 * g * hs.depth;
-    const double measured = count ? p / count : NAN;
-    v["bottom_pressure"] = {{"measured_pa", finite_or_null(measured)}, {"expected_pa", expected},
-                            {"rel_error", finite_or_null((measured - expected) / expected)}, {"samples", count},
-                            {"settle_time", hs.settle_time}};
+      if (r.hydrostatic_sampled) { samples.push_back(r.hydrostatic); vmax = std::max(vmax, r.max_speed); }
+    const std::size_t count = samples.size();
+    json field = field_validation::summarise_hydrostatic(samples);
+    field["settle_time"] = hs.settle_time;
+    v["hydrostatic_field"] = field;
     v["spurious_velocity"] = {{"max_over_sqrt_gH", finite_or_null(count ? vmax / std::sqrt(g * hs.depth) : NAN)},
                               {"max_speed", finite_or_null(count ? vmax : NAN)}};
   }
   if (!s.probes.empty()) {
     json probes = json::object();
-    const double scale = s.physics.eos.rho0 * g * s.physics.max_fall_height;
     for (std::size_t k = 0; k < s.probes.size(); ++k) {
-      double pmax = NAN;
-      for (const auto& r : rows)
-        if (std::isfinite(r.probes[k])) pmax = std::isfinite(pmax) ? std::max(pmax, r.probes[k]) : r.probes[k];
-      probes[s.probes[k].name] = {{"max_p_over_rhogH", finite_or_null(pmax / scale)}, {"rhogH_pa", scale}};
+      const auto& spec = s.probes[k];
+      const double H = spec.reference.H > 0 ? spec.reference.H : s.physics.max_fall_height;
+      const double rho_g_H = s.physics.eos.rho0 * g * H;
+      json p = to_json(score_sensor(sensors[k].samples(), spec.reference.points, rho_g_H, std::sqrt(g / H), spec.reference.window_T));
+      p["rhogH_pa"] = rho_g_H;
+      p["sample_rate_hz"] = spec.sample_rate_hz;
+      p["face_length"] = spec.face_length;
+      if (spec.reference.enabled) p["reference"] = spec.reference.source;
+      probes[spec.name] = p;
     }
     v["probes"] = probes;
   }
@@ -309,6 +348,13 @@ int run_case(const RunOptions& opt) {
     rows.push_back(sample(sim));
     series.write(rows.back());
   };
+  // Probes are sensors: read every step and averaged over their sampling window.
+  std::vector<SensorSampler> sensors;
+  for (const auto& p : scenario.probes) sensors.emplace_back(p.sample_rate_hz);
+  auto read_sensors = [&]() {
+    for (std::size_t k = 0; k < scenario.probes.size(); ++k) sensors[k].add(sim.time(), sensor_reading(sim, scenario.probes[k]));
+  };
+  read_sensors();
   record();
   next_series += T.series_interval;
   if (vtk) { vtk->write_frame(sim.time(), sim.fluid(), sim.wall()); next_frame += T.output_interval; }
@@ -325,6 +371,7 @@ int run_case(const RunOptions& opt) {
         message = "state became non-finite at step " + std::to_string(sim.steps()) + ", t = " + std::to_string(sim.time()) + " s";
         break;
       }
+      read_sensors();
       if (sim.time() >= next_series - 1e-12 || sim.time() >= T.end * (1.0 - 1e-12)) {
         record();
         next_series += T.series_interval * std::max(1.0, std::floor((sim.time() - next_series) / T.series_interval) + 1.0);
@@ -353,6 +400,17 @@ int run_case(const RunOptions& opt) {
     record();  // the state at the stop, for the post-mortem
     if (vtk && std::isfinite(sim.ledger().kinetic)) vtk->write_frame(sim.time(), sim.fluid(), sim.wall());
     std::fprintf(stderr, "wallbench: run %s: %s\n", status.c_str(), message.c_str());
+  }
+
+  // Each probe's sensor signal at its own rate (series.csv holds the instantaneous face average).
+  for (std::size_t k = 0; k < scenario.probes.size(); ++k) {
+    std::ostringstream csv;
+    csv << "# probe " << scenario.probes[k].name << ": face average sampled at "
+        << (scenario.probes[k].sample_rate_hz > 0 ? std::to_string(scenario.probes[k].sample_rate_hz) + " Hz (box-car mean over each window)"
+                                                  : std::string("every time step"))
+        << "\nt,p\n" << std::setprecision(12);
+    for (const auto& smp : sensors[k].samples()) csv << smp.t << ',' << smp.value << '\n';
+    write_file_atomically(out / ("probe_" + scenario.probes[k].name + ".csv"), csv.str());
   }
 
   // ---- summary ----
@@ -403,7 +461,7 @@ int run_case(const RunOptions& opt) {
                  {"momentum_scale", p_scale}}},
       {"symmetric", scenario.symmetric},
       {"fair_start", fair_start(sim, rows, e0, settle_seconds)},
-      {"validation", validation(scenario, rows)},
+      {"validation", validation(scenario, rows, sensors)},
       {"boundary_summary", treatment->run_summary()},
       {"profile_seconds", {{"neighbours", prof.neighbours}, {"rates", prof.rates}, {"boundary", prof.boundary},
                            {"integrate", prof.integrate}, {"diagnostics", prof.diagnostics}}},

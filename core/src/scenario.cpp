@@ -108,7 +108,9 @@ void read_validation(Scenario& s, JsonReader& top, const std::string& where, con
     s.surge_front.enabled = true;
     const std::string data = f.text("data", "data/martin_moyce_1952_surge_n2_2.csv");
     s.surge_front.origin_x = f.number("origin_x", 0.0);
-    s.surge_front.column_width = f.positive("column_width", 1.0);
+    // The column's width a and height n²a default to the first fluid block's (the column).
+    s.surge_front.column_width = f.positive("column_width", s.fluid.front().max.x - s.fluid.front().min.x);
+    s.surge_front.column_height = f.positive("column_height", s.fluid.front().max.y - s.fluid.front().min.y);
     s.surge_front.t_max_nondim = f.positive("T_max", 3.0);
     f.finish();
     s.surge_front.reference = read_reference(base / data, f.path("data"));
@@ -141,22 +143,17 @@ void read_validation(Scenario& s, JsonReader& top, const std::string& where, con
   top.set_resolved("validation", out);
 }
 
-void read_probes(Scenario& s, JsonReader& top, const std::string& where) {
+void read_probes(Scenario& s, JsonReader& top, const std::string& where, const fs::path& base) {
   const json& probes = top.raw("probes");
   if (probes.is_null()) return;
   if (!probes.is_array()) throw InputError(where + "/probes", "must be an array", "write \"probes\": [{\"name\": \"P1\", \"point\": [x, y], \"radius\": r}]");
   json resolved = json::array();
   for (std::size_t i = 0; i < probes.size(); ++i) {
-    JsonReader p(probes[i], where + "/probes/" + std::to_string(i));
-    ProbeSpec spec;
-    spec.name = p.text("name", "P" + std::to_string(i + 1));
-    const auto pt = p.numbers("point", 2, {});
-    if (pt.empty()) throw InputError(p.path("point"), "is required", "give the probe point [x, y] in metres");
-    spec.point = {pt[0], pt[1]};
-    spec.radius = p.positive("radius", 2.0 * s.physics.h);
-    p.finish();
-    s.probes.push_back(spec);
-    resolved.push_back(p.resolved());
+    const std::string pw = where + "/probes/" + std::to_string(i);
+    SensorSpec spec = read_sensor(probes[i], pw, 2.0 * s.physics.h, s.physics.dx, "P" + std::to_string(i + 1));
+    load_sensor_reference(spec, base, pw);
+    resolved.push_back(spec.resolved);
+    s.probes.push_back(std::move(spec));
   }
   top.set_resolved("probes", resolved);
 }
@@ -393,7 +390,7 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
     }
   }
 
-  read_probes(s, top, where);
+  read_probes(s, top, where, base);
   read_validation(s, top, where, base);
   s.symmetric = top.boolean("symmetric", false);
   const json& cmp = top.raw("compare");

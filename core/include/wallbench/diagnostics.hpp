@@ -20,9 +20,6 @@ double front_x(const Simulation& sim);
 double residual_height(const Simulation& sim, double origin_x);
 // Shepard-averaged fluid pressure within `radius` of `point` (NaN if no particle is there).
 double probe_pressure(const Simulation& sim, double px, double py, double radius);
-// Bottom pressure extrapolated hydrostatically to the wall from the fluid layer within 1.5 dx of the
-// bottom and x in [x_min, x_max]: mean(p) + ρ0 |g| mean(height above bottom). NaN if empty.
-double bottom_pressure(const Simulation& sim, double x_min, double x_max);
 // Highest fluid particle above the container's lowest point, along −g (m): a jet thrown up a wall
 // at release shows as a rise of it.
 double fluid_top(const Simulation& sim);

@@ -10,6 +10,7 @@
 
 #include "wallbench/geometry/container.hpp"
 #include "wallbench/physics.hpp"
+#include "wallbench/pressure_sensor.hpp"
 
 namespace wallbench {
 
@@ -51,20 +52,18 @@ struct SettleSettings {
   std::vector<GateFace> gates;
 };
 
-struct ProbeSpec {
-  std::string name;
-  geometry::Point2 point;
-  double radius = 0.0;            // m; Shepard average of fluid pressure within the radius
-};
+// A wall-pressure probe is a sensor: a face on the wall, averaged, sampled at its rate, optionally
+// scored against experiment (wallbench/pressure_sensor.hpp).
+using ProbeSpec = SensorSpec;
 
 struct Reference {                // a (x, y) table read from experiments/data
   std::string file, source;
   std::vector<std::pair<double, double>> points;
 };
 
-struct SurgeFrontValidation {     // Martin & Moyce (1952): Z = (x_front − origin_x)/a vs T = t√(2g/a)
+struct SurgeFrontValidation {     // Martin & Moyce (1952): Z = (x_front − origin_x)/a vs T = t√(n²g/a), n² = column_height/a
   bool enabled = false;
-  double origin_x = 0.0, column_width = 1.0, t_max_nondim = 3.0;
+  double origin_x = 0.0, column_width = 1.0, column_height = 2.0, t_max_nondim = 3.0;
   Reference reference;
 };
 struct ResidualHeightValidation { // Martin & Moyce (1952) table 6: H = η/(n²a) vs τ = t√(g/a)
@@ -72,7 +71,7 @@ struct ResidualHeightValidation { // Martin & Moyce (1952) table 6: H = η/(n²a
   double origin_x = 0.0, column_width = 1.0, column_height = 2.0, tau_max = 3.0;
   Reference reference;
 };
-struct HydrostaticValidation {    // bottom pressure vs ρ0 g H and spurious velocity after settling
+struct HydrostaticValidation {    // the pressure field at rest (docs/metrics.md) and spurious velocity after settle_time
   bool enabled = false;
   double depth = 1.0, settle_time = 1.0, x_min = 0.0, x_max = 0.0;
 };
