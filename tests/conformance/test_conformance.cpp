@@ -299,14 +299,23 @@ TEST_P(Conformance, Hydrostatic) {
   ASSERT_EQ(r.summary.value("status", ""), "ok") << r.summary.dump(2);
   const double escaped = number_at(r.summary, "/penetration/escaped_total"_json_pointer);
   const double outside = number_at(r.summary, "/penetration/outside_max"_json_pointer);
-  const double rel = number_at(r.summary, "/validation/bottom_pressure/rel_error"_json_pointer);
+  const auto field = [&](const char* key) { return number_at(r.summary, json::json_pointer(std::string("/validation/hydrostatic_field/") + key)); };
   record(name(), "hydrostatic_escaped_total", escaped, cmd);
-  record(name(), "hydrostatic_spurious_speed_over_sqrt_gH", number_at(r.summary, "/validation/spurious_velocity/max_over_sqrt_gH"_json_pointer), cmd);
-  record(name(), "hydrostatic_energy_residual_max_rel", number_at(r.summary, "/drift/energy_residual_max_rel"_json_pointer), cmd);
-  // A tank at rest: no particle may ever be outside, for every treatment (not a per-plugin bound).
+  // A tank at rest: no particle may ever be outside, and none may even cross before a correction,
+  // for every treatment (not a per-plugin bound).
   EXPECT_EQ(escaped, 0) << cmd;
   EXPECT_EQ(outside, 0) << cmd;
-  check_bound(name(), "hydrostatic_bottom_pressure_rel_error", std::abs(rel), cmd);
+  EXPECT_EQ(number_at(r.summary, "/penetration/crossings"_json_pointer), 0) << cmd;
+  // The field (docs/metrics.md "Hydrostatic field"): the wall load is momentum balance, the same
+  // ~1 % for every method; the interior profile is the method's field error; the first row next
+  // to the wall is the near-wall anomaly, bounded per plugin at its measured value.
+  check_bound(name(), "hydrostatic_wall_load_rel_error", std::abs(field("wall_load_rel_error")), cmd);
+  check_bound(name(), "hydrostatic_intercept_rel_error", std::abs(field("intercept_rel_error")), cmd);
+  check_bound(name(), "hydrostatic_slope_rel_error", std::abs(field("slope_rel_error")), cmd);
+  check_bound(name(), "hydrostatic_near_wall_row_anomaly", std::abs(field("near_wall_row_anomaly")), cmd);
+  check_bound(name(), "hydrostatic_spurious_speed_over_sqrt_gH",
+              number_at(r.summary, "/validation/spurious_velocity/max_over_sqrt_gH"_json_pointer), cmd);
+  check_bound(name(), "hydrostatic_energy_residual_max_rel", number_at(r.summary, "/drift/energy_residual_max_rel"_json_pointer), cmd);
 }
 
 // 3. ----------------------------------------------------------------------------------------------
@@ -325,7 +334,15 @@ void impact(const std::string& name, const std::string& case_name, const json& s
   // A plugin that returns run-away particles (plugins/common/run_away_reflection.hpp) says how often
   // it did: recorded next to the escapes, so that a zero count is never mistaken for an untouched run.
   const auto returns = "/boundary_summary/run_away_reflections"_json_pointer;
-  if (r.summary.contains(returns)) record(name, case_name + "_run_away_reflections", number_at(r.summary, returns), cmd);
+  const double crossings = number_at(r.summary, "/penetration/crossings"_json_pointer);
+  record(name, case_name + "_crossings", crossings, cmd);
+  if (r.summary.contains(returns)) {
+    record(name, case_name + "_run_away_reflections", number_at(r.summary, returns), cmd);
+    // Every return is a particle that ended a step outside: the core, which counts before any
+    // correction, must have seen each one (and nothing the plugin did can lower the count).
+    EXPECT_GE(crossings, number_at(r.summary, returns)) << name << ": the core saw fewer crossings than the plugin returned";
+  }
+  check_bound(name, case_name + "_crossed_particles", number_at(r.summary, "/penetration/crossed_particles"_json_pointer), cmd);
   const bool promises = flag_for(name, "promises_non_penetration", true);
   const Bound b = bound_for(name, key);
   // A promising method must have bound 0 — unless its escapes are a recorded, open FINDING
@@ -571,6 +588,29 @@ TEST_P(Conformance, RotatedContainer) {
   const std::string cmd = "in-process Simulation, <impact_single and impact_corner in the impact box and rotated by 30 deg>, boundary " +
                           name() + ", 1 thread";
   check_bound(name(), "rotated_max_deviation_over_dx", worst, cmd);
+}
+
+// A correction never hides a crossing: one particle thrown at 30 m/s at the right wall of the impact
+// box under ghost_tangent (its run-away return on) gets through the images within a step or two
+// (W′(0) = 0: the image barrier of an isolated particle is finite) and is returned. The table must
+// read escaped = 0 and crossings ≥ 1, with the returns booked as constraint work.
+TEST(ConformanceCrossings, AReturnedParticleIsACrossingNotAnEscape) {
+  Workdir wd("crossing_returned");
+  json sj = impact_scenario("crossing_returned", 1.0, 1.0 - 0.05, 1.05, 1.0, 30.0, 0.0);
+  sj["time"]["end"] = 0.1;
+  const auto file = test::write_json(wd.path() / "crossing.json", sj);
+  const auto r = run_cli("ghost_tangent", file, wd.path() / "out", {"boundary.params.run_away=\"reflect\""});
+  ASSERT_EQ(r.result.exit_code, 0) << r.command << "\n" << r.result.output;
+  EXPECT_EQ(number_at(r.summary, "/penetration/escaped_total"_json_pointer), 0);
+  EXPECT_GE(number_at(r.summary, "/penetration/crossings"_json_pointer), 1);
+  EXPECT_GE(number_at(r.summary, "/penetration/crossed_particles"_json_pointer), 1);
+  EXPECT_GT(number_at(r.summary, "/penetration/max_depth_over_dx"_json_pointer), 0.0);
+  EXPECT_GE(number_at(r.summary, "/boundary_summary/run_away_reflections"_json_pointer), 1);
+  // The same throw without the return: the particle stays out, and crossings count every step it is.
+  const auto open = run_cli("ghost_tangent", file, wd.path() / "open", {"boundary.params.run_away=\"none\""});
+  ASSERT_EQ(open.result.exit_code, 0) << open.command << "\n" << open.result.output;
+  EXPECT_EQ(number_at(open.summary, "/penetration/escaped_total"_json_pointer), 1);
+  EXPECT_GE(number_at(open.summary, "/penetration/crossings"_json_pointer), number_at(r.summary, "/penetration/crossings"_json_pointer));
 }
 
 std::string test_name(const ::testing::TestParamInfo<std::string>& info) {

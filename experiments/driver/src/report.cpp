@@ -23,6 +23,10 @@ struct Column {
   std::string pointer;  // JSON pointer into the row
   Kind kind;
   std::string legend;   // definition and unit, for the markdown legend
+  // A paired figure shown in the same markdown cell as "value / value2" (e.g. simulation / experiment);
+  // the CSV has it as a column of its own, key2. Empty: a single figure.
+  std::string pointer2 = {};
+  std::string key2 = {};
 };
 
 std::string fmt(const char* f, double v) {
