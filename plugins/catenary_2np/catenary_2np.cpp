@@ -27,8 +27,8 @@ struct Catenary2nP::Hit {
 PluginInfo Catenary2nP::info() {
   return {"catenary_2np",
           "1.0",
-          "the dissertation's 2nP-catenary wall: analytic curve, Frenet normal, eq. 5.13 refill markers, Monaghan 2005 "
-          "repulsion along the analytic normal, geometric confinement with restitution",
+          "the dissertation's 2nP-catenary wall; default: Monaghan 2005 force along the analytic (Frenet) normal plus "
+          "geometric confinement with restitution (strength = 0: the dissertation's purely geometric wall); eq. 5.13 refill markers",
           "Source dissertation, sec. 5.1.5-5.1.6, eqs. 5.6 (curve), 5.10-5.13 (arc-length refill), 5.14-5.15 (Frenet frame); "
           "repulsive profile J. J. Monaghan, Smoothed particle hydrodynamics, Rep. Prog. Phys. 68:1703-1759, 2005 "
           "(Gamma(y) = (beta/y) F(y/h), beta = 0.02 c^2)",
