@@ -24,6 +24,11 @@ add_library(wallbench_fixture_weakened_dynamic MODULE fixtures/weakened_dynamic_
 target_link_libraries(wallbench_fixture_weakened_dynamic PRIVATE wallbench_core)
 set_target_properties(wallbench_fixture_weakened_dynamic PROPERTIES OUTPUT_NAME wallbench_dynamic
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/weakened)
+# A copy of `dynamic` that injects energy no stage reports (the energy-ledger gate test), likewise alone.
+add_library(wallbench_fixture_unreported_energy MODULE fixtures/unreported_energy_plugin.cpp)
+target_link_libraries(wallbench_fixture_unreported_energy PRIVATE wallbench_core)
+set_target_properties(wallbench_fixture_unreported_energy PROPERTIES OUTPUT_NAME wallbench_dynamic
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/unreported_energy)
 
 function(wallbench_test_suite name label)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
@@ -49,7 +54,9 @@ set_tests_properties(install.out_of_tree_plugin PROPERTIES LABELS install TIMEOU
 
 # User job 3: the CI comparison gate (experiments/driver/cmake/ComparisonGate.cmake).
 include(${PROJECT_SOURCE_DIR}/experiments/driver/cmake/ComparisonGate.cmake)
-wallbench_add_comparison_gate(WEAKENED_PLUGIN_TARGET wallbench_fixture_weakened_dynamic WEAKENED_PLUGIN_NAME dynamic TIMEOUT 3000)
+wallbench_add_comparison_gate(WEAKENED_PLUGIN_TARGET wallbench_fixture_weakened_dynamic WEAKENED_PLUGIN_NAME dynamic
+                              ENERGY_PLUGIN_TARGET wallbench_fixture_unreported_energy ENERGY_PLUGIN_NAME dynamic
+                              TIMEOUT 3000)
 
 # The conformance harness instantiates its tests over the plugins it finds when it starts, and ctest
 # learns the test names when the executable is built (gtest_discover_tests, POST_BUILD). Re-link it,

@@ -360,12 +360,18 @@ int run_case(const RunOptions& opt) {
   if (vtk) { vtk->write_frame(sim.time(), sim.fluid(), sim.wall()); next_frame += T.output_interval; }
 
   std::string status = "ok", message;
+  if (sim.settle_report().diverged) {
+    status = "diverged";
+    message = "the state became non-finite in the settle phase before release, at settle step " +
+              std::to_string(sim.settle_report().steps) + ", t = " + std::to_string(sim.settle_report().duration) +
+              " s (the wall treatment cannot hold this fluid at rest; docs/core.md \"Fair start\")";
+  }
   const auto start = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   double last_progress = 0.0;
   const std::int64_t steps0 = sim.steps();
   try {
-    while (sim.time() < T.end * (1.0 - 1e-12) && sim.steps() < T.max_steps) {
+    while (status == "ok" && sim.time() < T.end * (1.0 - 1e-12) && sim.steps() < T.max_steps) {
       if (!sim.advance()) {
         status = "diverged";
         message = "state became non-finite at step " + std::to_string(sim.steps()) + ", t = " + std::to_string(sim.time()) + " s";

@@ -206,21 +206,24 @@ const char* face_name(int axis, int side) { return axis == 0 ? (side > 0 ? "x_ma
 
 void read_settle(Scenario& s, JsonReader& top) {
   JsonReader st(top.raw("settle"), top.path("settle"));
-  // Off unless asked for (docs/core.md "Fair start" lists the open findings that keep it off by
-  // default); "auto": on when every block starts at rest under gravity (a thrown blob cannot be held).
+  // "auto" (the default): on when every block starts at rest under gravity — a column to be
+  // released; a thrown blob cannot be held and starts as given.
   const json& mode = st.raw("enabled");
   bool at_rest = s.physics.gravity_magnitude() > 0;
   for (const auto& b : s.fluid) at_rest = at_rest && b.velocity.norm() == 0.0 && b.angular_velocity == 0.0;
-  if (mode.is_null()) s.settle.enabled = false;
-  else if (mode.is_string() && mode.get<std::string>() == "auto") s.settle.enabled = at_rest;
+  if (mode.is_null() || (mode.is_string() && mode.get<std::string>() == "auto")) s.settle.enabled = at_rest;
   else if (mode.is_boolean()) s.settle.enabled = mode.get<bool>();
   else throw InputError(st.path("enabled"), "must be true, false or \"auto\"", "omit it for auto (on when the fluid starts at rest under gravity)");
   const double H = s.physics.max_fall_height, c0 = s.physics.eos.c0;
-  // Critical damping of the column's lowest acoustic mode, ω = π c0/(2H): τ = 1/(2ω) = H/(π c0).
-  s.settle.damping_time = st.positive("damping_time", H / (M_PI * c0));
+  // Three times the critical damping time of the column's lowest acoustic mode (ω = π c0/(2H),
+  // τ_c = 1/(2ω) = H/(π c0)): damping ratio 1/3 for that mode, so the slower settling of a
+  // repulsive wall's standoff is not overdamped into a creep. Measured on the dam break (dx 0.02,
+  // monaghan_kos, docs/core.md): τ_c releases at 0.55 s before the standoff has converged (W(0.1 s)
+  // = 0.022 E0), 3τ_c converges by 0.30 s (0.018 E0), 10τ_c by 1.0 s (0.018 E0).
+  s.settle.damping_time = st.positive("damping_time", 3.0 * H / (M_PI * c0));
   s.settle.kinetic_fraction = st.positive("kinetic_fraction", 1e-5);
-  s.settle.min_time = st.number("min_time", 10.0 * s.settle.damping_time);
-  s.settle.max_time = st.positive("max_time", 100.0 * s.settle.damping_time);
+  s.settle.min_time = st.number("min_time", 5.0 * s.settle.damping_time);
+  s.settle.max_time = st.positive("max_time", 50.0 * s.settle.damping_time);
   s.settle.gate_gap_fraction = st.positive("gate_gap_fraction", 0.25);
   if (s.settle.min_time < 0 || s.settle.min_time > s.settle.max_time)
     throw InputError(st.path("min_time"), "must lie in [0, max_time]", "omit it (10 damping times) or lower it below settle.max_time");

@@ -106,7 +106,7 @@ void Simulation::initialise() {
   crossed_.assign(n, 0);
   sort_by_cell();
   if (scenario_.settle.enabled) settle();
-  release();
+  if (!settle_.diverged) release();
 }
 
 // Clocks, counters, series and ledger start here: the state is evaluated afresh (the plugin's wall
@@ -135,37 +135,20 @@ void Simulation::settle() {
   settle_ = SettleReport{};
   settle_.enabled = true;
   settle_.kinetic_threshold = S.kinetic_fraction * total_mass() * ph.gravity_magnitude() * ph.max_fall_height;
-  // The particles of each gate, by id: the block's two outermost lattice rows on that face (one row
-  // of fixed particles lets the compressed fluid behind it squeeze through its gaps over a long
-  // settle; two rows, staggered by the fluid's own pressure, do not: Crespo et al. 2007 use two).
-  gate_rows_.assign(S.gates.size(), std::vector<char>(fluid_.size(), 0));
-  gate_x_.assign(fluid_.size(), 0.0);
-  gate_y_.assign(fluid_.size(), 0.0);
-  for (std::size_t i = 0; i < fluid_.size(); ++i) {
-    gate_x_[static_cast<std::size_t>(fluid_.id[i])] = fluid_.x[i];
-    gate_y_[static_cast<std::size_t>(fluid_.id[i])] = fluid_.y[i];
-  }
-  for (std::size_t k = 0; k < S.gates.size(); ++k) {
-    const auto& g = S.gates[k];
-    const double limit = g.position - g.side * 0.5 * ph.dx;
-    const auto [first, last] = block_ids_[g.block];
-    for (std::size_t i = 0; i < fluid_.size(); ++i) {
-      const double c = g.axis == 0 ? fluid_.x[i] : fluid_.y[i];
-      const bool outer_two_rows = std::abs(c - limit) < 0.25 * ph.dx || std::abs(c - (limit - g.side * ph.dx)) < 0.25 * ph.dx;
-      if (fluid_.id[i] >= first && fluid_.id[i] < last && outer_two_rows)
-        gate_rows_[k][static_cast<std::size_t>(fluid_.id[i])] = 1;
-    }
-  }
   settling_ = true;
   while (true) {
     if (!advance()) {
       settling_ = false;
-      throw std::runtime_error("the settle phase diverged at step " + std::to_string(steps_) + ", t = " + std::to_string(time_) +
-                               " s (the wall treatment cannot hold the fluid at rest; see docs/core.md \"Fair start\")");
+      settle_.diverged = true;
+      settle_.ended_by = "diverged";
+      settle_.duration = time_;
+      settle_.steps = steps_;
+      return;
     }
     measure_energy();
     if (time_ >= S.min_time && ledger_.kinetic < settle_.kinetic_threshold) { settle_.ended_by = "kinetic"; break; }
     if (time_ >= S.max_time) { settle_.ended_by = "time_limit"; break; }
+    if (steps_ >= scenario_.time.max_steps) { settle_.ended_by = "step_limit"; break; }  // a bad τ never hangs the run
   }
   settling_ = false;
   settle_.duration = time_;
@@ -196,41 +179,57 @@ void Simulation::settle() {
   settle_.outside_at_release = outside;
 }
 
-// The settle's two core-owned actions. Each gate is the block's two outermost lattice rows on that
-// face (at face − dx/2 and − 3dx/2), held where they were placed, at rest, their density evolving
-// by continuity: fixed particles that the fluid behind them sees as neighbours, so their pressure
-// holds the column as a wall of dynamic boundary particles does (Crespo et al. 2007).
-// Measured alternatives (docs/core.md "Fair start"): a bare position clamp lets the fluid pile
-// onto the gate line (pairs closer than dx/4); one held row lets it squeeze through the row's gaps
-// over a long settle; rows held at their initial density leave the face in tension at release. A row
-// free to slide along the gate instead bunches where the wall treatment lifts the fluid (pairs
-// closer than dx/4 at the toe under Monaghan–Kos), and the release fires them off. A particle of
-// the block that still gets past the gate line is put back on it. Then every velocity is damped
-// exactly over the step, v ← v e^(−dt/τ).
+// The gates of the fair start are mirror planes at the block's free faces: every fluid particle of
+// the block within the kernel support of a gate's plane gets an image across it (position
+// mirrored, normal velocity reversed: free slip; same density, pressure and mass) that joins the
+// continuity and momentum sums as a wall particle does — the mirror-wall construction of
+// Colagrossi & Landrini (2003) for a straight wall. The column's face then sees the lattice it
+// would have with water beyond it, so it settles without a standoff of its own and is released
+// as the unsettled column's face is. The plugin's own wall particles (if they join the sums) come
+// first in the combined set, so their density rates can be copied back.
+void Simulation::build_gate_images() {
+  const auto& S = scenario_.settle;
+  const double support = scenario_.physics.kernel.support();
+  settle_wall_.clear();
+  if (wall_.joins_sums) settle_wall_ = wall_;
+  settle_wall_.joins_sums = true;
+  settle_wall_.positions_change = true;
+  const std::size_t n = fluid_.size();
+  for (const auto& g : S.gates) {
+    const auto [first, last] = block_ids_[g.block];
+    for (std::size_t i = 0; i < n; ++i) {
+      if (fluid_.id[i] < first || fluid_.id[i] >= last) continue;
+      const double c = g.axis == 0 ? fluid_.x[i] : fluid_.y[i];
+      const double d = g.side * (g.position - c);  // distance inside the face
+      if (d <= 0.0 || d >= support) continue;
+      const double mirrored = 2.0 * g.position - c;
+      const double ix = g.axis == 0 ? mirrored : fluid_.x[i], iy = g.axis == 0 ? fluid_.y[i] : mirrored;
+      const double ivx = g.axis == 0 ? -fluid_.vx[i] : fluid_.vx[i], ivy = g.axis == 0 ? fluid_.vy[i] : -fluid_.vy[i];
+      const double nx = g.axis == 0 ? -g.side : 0.0, ny = g.axis == 0 ? 0.0 : -g.side;
+      settle_wall_.push_back(ix, iy, ivx, ivy, fluid_.rho[i], fluid_.p[i], fluid_.c[i], fluid_.mass[i], nx, ny, -1,
+                             static_cast<std::int64_t>(i));
+    }
+  }
+  settle_grid_.build(settle_wall_.x.data(), settle_wall_.y.data(), settle_wall_.size(), support);
+}
+
+// After each settle step: a particle of a gated block that ended it past the gate's plane is
+// mirrored back (normal velocity reversed; counted), then every velocity is damped exactly over
+// the step, v ← v e^(−dt/τ).
 void Simulation::hold_at_gates_and_damp(double dt) {
   const auto& S = scenario_.settle;
-  const double half_dx = 0.5 * scenario_.physics.dx;
   const std::size_t n = fluid_.size();
   std::int64_t held = 0;
-  for (std::size_t k = 0; k < S.gates.size(); ++k) {
-    const auto& g = S.gates[k];
+  for (const auto& g : S.gates) {
     const auto [first, last] = block_ids_[g.block];
-    const double limit = g.position - g.side * half_dx;
     std::vector<double>& pos = g.axis == 0 ? fluid_.x : fluid_.y;
     std::vector<double>& vel = g.axis == 0 ? fluid_.vx : fluid_.vy;
-    const auto& row = gate_rows_[k];
     for (std::size_t i = 0; i < n; ++i) {
-      const std::int64_t id = fluid_.id[i];
-      if (id < first || id >= last) continue;
-      const auto k_id = static_cast<std::size_t>(id);
-      if (row[k_id]) {
-        fluid_.x[i] = gate_x_[k_id];
-        fluid_.y[i] = gate_y_[k_id];
-        fluid_.vx[i] = fluid_.vy[i] = 0.0;
-      } else if (g.side * (pos[i] - limit) > 0.0) {
+      if (fluid_.id[i] < first || fluid_.id[i] >= last) continue;
+      if (g.side * (pos[i] - g.position) >= 0.0) {
         ++held;
-        pos[i] = limit;
-        if (g.side * vel[i] > 0.0) vel[i] = 0.0;
+        pos[i] = 2.0 * g.position - pos[i] - g.side * 1e-6 * scenario_.physics.dx;
+        if (g.side * vel[i] > 0.0) vel[i] = -vel[i];
       }
     }
   }
@@ -274,11 +273,19 @@ void Simulation::evaluate_rates(double time_of_state) {
     wall_grid_.build(wall_.x.data(), wall_.y.data(), wall_.size(), ph.kernel.support());
     wall_grid_built_ = true;
   }
+  // During the settle the gates' mirror images join the sums beside the plugin's own particles.
+  const bool gated = settling_ && !scenario_.settle.gates.empty();
+  if (gated) build_gate_images();
+  WallParticles* sums = gated ? &settle_wall_ : wall_sums ? &wall_ : nullptr;
+  const NeighbourGrid* sums_grid = gated ? &settle_grid_ : wall_sums ? &wall_grid_ : nullptr;
   double t2 = omp_get_wtime();
   profile_.neighbours += t2 - t1;
   ph.kernel.visit([&](const auto& kernel) {
-    detail::compute_rates(kernel, ph, fluid_, fluid_grid_, wall_sums ? &wall_ : nullptr, wall_sums ? &wall_grid_ : nullptr, *rates_now_);
-    if (wall_sums && wall_.wants_density_rate) detail::compute_wall_density_rate(kernel, fluid_, fluid_grid_, wall_);
+    detail::compute_rates(kernel, ph, fluid_, fluid_grid_, sums, sums_grid, *rates_now_);
+    if (wall_sums && wall_.wants_density_rate) {
+      detail::compute_wall_density_rate(kernel, fluid_, fluid_grid_, *sums);
+      if (gated) std::copy_n(settle_wall_.drho.begin(), wall_.size(), wall_.drho.begin());
+    }
   });
   double t3 = omp_get_wtime();
   profile_.rates += t3 - t2;

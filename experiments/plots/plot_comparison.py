@@ -9,14 +9,21 @@ overlaid:
 
   surge_front.png        Z = (x_front - x0)/a against T = t sqrt(2g/a), with Martin & Moyce (1952)
   residual_height.png    H = eta/(n^2 a) against tau = t sqrt(g/a), with Martin & Moyce table 6
-  energy.png             every energy-ledger term and the residual, relative to E0, against t
-  outside.png            particles outside the container now, and escaped so far, against t
+  energy.png             every energy-ledger term and the residual, relative to E0, against t; the
+                         wall-work panel splits W into W_force and W_constraint
+  outside.png            particles outside the container now; escaped (after the constraint stage)
+                         beside crossed particles (before it); crossings (particle-steps) so far
+  front_fit.png          the surge-front fit per plugin: RMS, RMS after the best-fit shift, the
+                         shift, and the front speed dZ/dT against Martin & Moyce's
+  hydrostatic.png        the hydrostatic field per plugin: interior intercept and slope errors, wall
+                         load, and apart the row-1 (near-wall row) anomaly
   probes.png             p/(rho g H) at each wall probe against t sqrt(g/H) (Buchner 2002 data for
                          the Colagrossi & Landrini dam break)
   snapshot_<plugin>.png  particles at four times, fluid coloured by pressure, wall particles grey
   cost.png               wall seconds and particle-steps per second
 
-Only figures whose data the scenario has are written. Uses Debian's python3-matplotlib (call
+Only figures whose data the scenario has are written; a column or summary key an older run lacks is
+skipped, not an error. Uses Debian's python3-matplotlib (call
 /usr/bin/python3: a pyenv python3 first on PATH may lack it). Exit codes: 0 ok, 3 matplotlib
 missing, 2 bad input; a figure that fails is reported and skipped.
 """
@@ -136,6 +143,17 @@ def style_cycle(i):
     return styles[(i // 10) % len(styles)]
 
 
+def colour(i):
+    return "C%d" % (i % 10)
+
+
+def number(x):
+    """x if it is a finite number, else None (missing keys and JSON nulls)."""
+    if isinstance(x, bool) or not isinstance(x, (int, float)):
+        return None
+    return x if math.isfinite(x) else None
+
+
 def fig_surge_front(cases, data_dirs, out):
     cases = [c for c in cases if get(c.row, "validation", "surge_front") and c.column("front_x")]
     if not cases:
@@ -146,13 +164,19 @@ def fig_surge_front(cases, data_dirs, out):
         sf = c.row["validation"]["surge_front"]
         a = sf.get("column_width", 1.0)
         x0 = sf.get("origin_x", 0.0)
+        n2 = number(sf.get("n2")) or 2.0
         T_max = sf.get("T_max", T_max)
         t = c.column("t")
-        T = [ti * math.sqrt(2.0 * c.g / a) for ti in t]
+        T = [ti * math.sqrt(n2 * c.g / a) for ti in t]
         Z = [(x - x0) / a for x in c.column("front_x")]
-        err = sf.get("rms_error_Z")
-        lab = c.label + ("  (rms %.3f)" % err if isinstance(err, (int, float)) else "")
-        ax.plot(T, Z, style_cycle(i), label=lab)
+        err, shift, err_s = number(sf.get("rms_error_Z")), number(sf.get("time_shift_T")), number(sf.get("rms_error_Z_shifted"))
+        lab = c.label
+        if err is not None:
+            lab += "  (rms %.3f" % err
+            if shift is not None and err_s is not None:
+                lab += "; shift %+.2f: %.3f" % (shift, err_s)
+            lab += ")"
+        ax.plot(T, Z, style_cycle(i), color=colour(i), label=lab)
     ref = get(cases[0].row, "validation", "surge_front", "reference_file")
     if not ref or not os.path.isfile(ref):
         ref = find_data("martin_moyce_1952_surge_n2_2.csv", data_dirs)
@@ -160,7 +184,7 @@ def fig_surge_front(cases, data_dirs, out):
         rt, rz = read_reference_csv(ref)
         ax.plot(rt, rz, "ko", mfc="none", label="Martin & Moyce (1952), n² = 2")
     ax.axvline(T_max, color="0.7", lw=0.8)
-    ax.set_xlabel(r"$T = t\sqrt{2g/a}$")
+    ax.set_xlabel(r"$T = t\sqrt{n^2 g/a}$")
     ax.set_ylabel(r"$Z = x_{front}/a$")
     ax.set_title("Surge front (error measured for T ≤ %.3g)" % T_max)
     ax.grid(alpha=0.3)
@@ -214,8 +238,17 @@ def fig_energy(cases, out):
             if y is None:
                 continue
             base = 0.0 if col in ("dissipated", "wall_work", "energy_residual") else y[0]
-            ax.plot(t, [(v - base) / e0 for v in y], style_cycle(i), label=c.label)
+            ax.plot(t, [(v - base) / e0 for v in y], style_cycle(i), color=colour(i), label=c.label)
+            if col == "wall_work":
+                # the two parts: forces (booked from their power) and the constraint stage's corrections
+                for part, ls in (("wall_work_force", "--"), ("wall_work_constraint", ":")):
+                    yp = c.column(part)
+                    if yp is not None and any(v != 0 for v in yp if math.isfinite(v)):
+                        ax.plot(t, [v / e0 for v in yp], ls, color=colour(i), lw=1)
+    split = any(c.column("wall_work_force") is not None for c in cases)
     for ax, (col, title) in zip(axes.flat, terms):
+        if col == "wall_work" and split:
+            title += ": solid W, dashed W_force, dotted W_constraint"
         ax.set_title(title + ("" if col in ("dissipated", "wall_work", "energy_residual") else " − its initial value"),
                      fontsize=9)
         ax.grid(alpha=0.3)
@@ -232,19 +265,101 @@ def fig_outside(cases, out):
     cases = [c for c in cases if c.column("outside_now")]
     if not cases:
         return None
-    fig, (a1, a2) = plt.subplots(1, 2, figsize=(12, 4.5), sharex=True)
+    before = any(c.column("crossings") is not None for c in cases)
+    fig, axes = plt.subplots(1, 3 if before else 2, figsize=(17 if before else 12, 4.5), sharex=True)
+    a1, a2 = axes[0], axes[1]
     for i, c in enumerate(cases):
         t = c.column("t")
-        a1.plot(t, c.column("outside_now"), style_cycle(i), label=c.label)
-        a2.plot(t, c.column("escaped_total"), style_cycle(i), label=c.label)
-    a1.set_title("fluid particles outside the container now")
-    a2.set_title("distinct particles that have ever been outside (escaped_total)")
-    for ax in (a1, a2):
+        a1.plot(t, c.column("outside_now"), style_cycle(i), color=colour(i), label=c.label)
+        a2.plot(t, c.column("escaped_total"), style_cycle(i), color=colour(i), label=c.label)
+        if c.column("crossed_particles") is not None:
+            a2.plot(t, c.column("crossed_particles"), ":", color=colour(i), lw=1)
+        if before and c.column("crossings") is not None:
+            axes[2].plot(t, c.column("crossings"), style_cycle(i), color=colour(i), label=c.label)
+    a1.set_title("fluid particles outside the container now", fontsize=9)
+    a2.set_title("distinct particles ever outside: solid escaped_total (after the constraint stage),\n"
+                 "dotted crossed_particles (before it)" if before else
+                 "distinct particles that have ever been outside (escaped_total)", fontsize=9)
+    if before:
+        axes[2].set_title("crossings: particle-steps that ended outside before the constraint stage", fontsize=9)
+        axes[2].set_ylabel("particle-steps")
+    for ax in axes:
         ax.set_xlabel("t (s)")
         ax.grid(alpha=0.3)
     a1.set_ylabel("particles")
     a2.legend(fontsize=8)
+    fig.tight_layout()
     return save(fig, out, "outside.png")
+
+
+def bar_panels(cases, panels, title, out, name):
+    """One horizontal bar chart per (title, getter) panel, a bar per case that has the figure; a
+    getter returns a number or None, or a (value, reference) pair drawn as a bar and a black tick."""
+    keep = []
+    for ptitle, getter in panels:
+        vals = [getter(c) for c in cases]
+        if any(v is not None for v in vals):
+            keep.append((ptitle, vals))
+    if not keep:
+        return None
+    fig, axes = plt.subplots(1, len(keep), figsize=(3.6 * len(keep) + 1.5, 0.45 * len(cases) + 1.8), squeeze=False)
+    names = [c.label for c in cases]
+    for k, (ax, (ptitle, vals)) in enumerate(zip(axes[0], keep)):
+        ys = list(range(len(cases)))
+        for y, v in zip(ys, vals):
+            if v is None:
+                continue
+            ref = None
+            if isinstance(v, tuple):
+                v, ref = v
+            if v is None:
+                continue
+            ax.barh(y, v, color=colour(y))
+            if ref is not None:
+                ax.plot([ref, ref], [y - 0.4, y + 0.4], "k-", lw=2)
+        ax.set_yticks(ys)
+        ax.set_yticklabels(names if k == 0 else [""] * len(names), fontsize=8)
+        ax.axvline(0, color="0.3", lw=0.8)
+        ax.set_title(ptitle, fontsize=9)
+        ax.grid(alpha=0.3, axis="x")
+        ax.invert_yaxis()
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    return save(fig, out, name)
+
+
+def fig_front_fit(cases, out):
+    cases = [c for c in cases if get(c.row, "validation", "surge_front")]
+    if not cases:
+        return None
+
+    def sf(key):
+        return lambda c: number(get(c.row, "validation", "surge_front", key))
+
+    def slope(c):
+        v = sf("slope_dZdT")(c)
+        return None if v is None else (v, sf("slope_dZdT_reference")(c))
+
+    return bar_panels(cases, [("RMS of Z - Z_M&M", sf("rms_error_Z")),
+                              ("RMS after the best-fit shift", sf("rms_error_Z_shifted")),
+                              ("best-fit shift in T (> 0: ahead)", sf("time_shift_T")),
+                              ("front speed dZ/dT (black: Martin & Moyce)", slope)],
+                      "Surge front against Martin & Moyce (1952)", out, "front_fit.png")
+
+
+def fig_hydrostatic(cases, out):
+    cases = [c for c in cases if get(c.row, "validation", "hydrostatic_field")]
+    if not cases:
+        return None
+
+    def hf(key):
+        return lambda c: number(get(c.row, "validation", "hydrostatic_field", key))
+
+    return bar_panels(cases, [("interior intercept a/(ρ0 g η) − 1", hf("intercept_rel_error")),
+                              ("interior slope −b/(ρ0 g) − 1", hf("slope_rel_error")),
+                              ("wall load F/(M g) − 1", hf("wall_load_rel_error")),
+                              ("row-1 anomaly (first row at the wall,\nnot the field)", hf("near_wall_row_anomaly"))],
+                      "Hydrostatic field (time-averaged after settle_time)", out, "hydrostatic.png")
 
 
 def fig_probes(cases, data_dirs, out):
@@ -439,6 +554,7 @@ def main():
     os.makedirs(out, exist_ok=True)
     jobs = [lambda: fig_surge_front(cases, data_dirs, out), lambda: fig_residual_height(cases, data_dirs, out),
             lambda: fig_energy(cases, out), lambda: fig_outside(cases, out),
+            lambda: fig_front_fit(cases, out), lambda: fig_hydrostatic(cases, out),
             lambda: fig_probes(cases, data_dirs, out), lambda: fig_cost(cases, out)]
     if not args.no_snapshots:
         jobs += [(lambda c=c: fig_snapshots(c, out)) for c in cases]

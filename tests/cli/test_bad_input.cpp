@@ -95,10 +95,13 @@ TEST(BadInput, BadSetOverride) {
 TEST(Divergence, ANonFiniteStateStopsWithStatusDivergedAndKeepsTheOutput) {
   // A Courant number of 1 on a stiff fluid (c0 = 100 m/s) without viscosity is beyond the leapfrog's
   // acoustic stability limit (≈ 0.4–0.6 on h): the density oscillation grows until it overflows.
+  // The fair start is off: its damping calms the oscillation (measured: with the settle on, this
+  // case runs to the end), and the test is about a divergence after release.
   const auto dir = test::temp_dir("diverge");
   auto j = valid_scenario();
   j["physics"] = {{"c0", 100.0}, {"alpha", 0.0}};
   j["time"] = {{"end", 1.0}, {"cfl", 1.0}, {"force_factor", 50.0}};
+  j["settle"] = {{"enabled", false}};
   const auto r = run_scenario(dir, j.dump());
   const auto summary_file = dir / "out" / "summary.json";
   ASSERT_TRUE(fs::exists(summary_file)) << r.output;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include <fcntl.h>
 #include <signal.h>
@@ -127,12 +128,26 @@ TEST(Compare, MissingScenarioIsBadInput) {
 
 TEST(Compare, BadBaselineIsBadInput) {
   const fs::path dir = scratch("badbaseline");
-  std::ofstream(dir / "b.json") << R"({"plugins": {"dynamic": {"max_escapd_total": 3}}})";
-  const Result r = wallbench(concat({"compare", kDamBreak.string(), "--boundaries", "dynamic", "--out",
-                                     (dir / "out").string(), "--no-plots", "--baseline", (dir / "b.json").string()},
-                                    kTiny), dir);
-  EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("max_escapd_total"), std::string::npos) << r.err;
+  // Each bad baseline, and what the message must name. Nothing may run: the file is read first.
+  const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
+      {R"({"plugins": {"dynamic": {"max_escapd_total": 3}}})", {"max_escapd_total", "unknown bound"}},
+      {R"({"plugins": {"dynamic": {"energy_mech_rel": {"min": 1, "max": 0}}}})", {"energy_mech_rel", "min is larger"}},
+      {R"({"plugins": {"dynamic": {"energy_mech_rel": -0.3}}})", {"energy_mech_rel", "band must be an object"}},
+      {R"({"plugins": {"dynamic": {"energy_mech_rel": {"lo": -0.3}}}})", {"energy_mech_rel/lo", "unknown key"}},
+      // validation.bottom_pressure was replaced by the hydrostatic field: an old bound says so.
+      {R"({"plugins": {"dynamic": {"max_abs_bottom_pressure_rel_error": 0.01}}})",
+       {"max_abs_bottom_pressure_rel_error", "no longer exists", "hydrostatic_intercept_rel_error",
+        "hydrostatic_slope_rel_error", "hydrostatic_wall_load_rel_error"}},
+  };
+  for (const auto& [text, expected] : cases) {
+    std::ofstream(dir / "b.json") << text;
+    const Result r = wallbench(concat({"compare", kDamBreak.string(), "--boundaries", "dynamic", "--out",
+                                       (dir / "out").string(), "--no-plots", "--baseline", (dir / "b.json").string()},
+                                      kTiny), dir);
+    EXPECT_EQ(r.code, 2) << text << "\n" << r.err;
+    for (const auto& e : expected) EXPECT_NE(r.err.find(e), std::string::npos) << text << "\n" << r.err;
+    EXPECT_FALSE(fs::exists(dir / "out" / "dynamic" / "summary.json")) << "nothing runs on a bad baseline";
+  }
 }
 
 TEST(Compare, TinyComparisonWritesOneRowPerPlugin) {
@@ -167,15 +182,46 @@ TEST(Compare, TinyComparisonWritesOneRowPerPlugin) {
   EXPECT_NE(csv.find("escaped_total"), std::string::npos);
   EXPECT_NE(csv.find("energy_residual_rel"), std::string::npos);
   EXPECT_NE(csv.find("surge_front_rms_error_Z"), std::string::npos);
+  // The figures before the constraint stage stand next to escaped, the wall work's two parts next to
+  // the residual; the dam break has a front fit but no hydrostatic field, probes or fitted well.
+  EXPECT_NE(csv.find(",escaped_total,crossings,crossed_particles,max_depth_over_dx,outside_max,"), std::string::npos)
+      << csv;
+  EXPECT_NE(csv.find(",energy_residual_rel,energy_residual_max_rel,wall_work_force_rel,wall_work_constraint_rel,"),
+            std::string::npos) << csv;
+  EXPECT_EQ(csv.find("hydrostatic_"), std::string::npos) << csv;
+  EXPECT_EQ(csv.find("probe_"), std::string::npos) << csv;
+  EXPECT_EQ(csv.find("bottom_pressure"), std::string::npos) << csv;
 
   const std::string md = slurp(out / "comparison.md");
   for (const auto& b : names) EXPECT_NE(md.find("| " + b + " | "), std::string::npos) << md;
   EXPECT_NE(md.find("| dynamic | ok |"), std::string::npos) << md;
   EXPECT_NE(md.find("Legend"), std::string::npos);
+  EXPECT_NE(md.find("- **crossings**: particle-steps that ended outside the container BEFORE the plugin's constraint"),
+            std::string::npos) << md;
+  EXPECT_NE(md.find("- **escaped**: distinct fluid particles that were ever outside the container, checked every "
+                    "step AFTER"), std::string::npos) << md;
   EXPECT_NE(r.out.find("| boundary | status |"), std::string::npos) << "the table goes to stdout";
 }
 
-TEST(Compare, BaselinePassesThenATighterBoundFails) {
+// The JUnit outcome element of one check: "failure", "system-out" (passed), "skipped" or "" (absent),
+// and the failure message.
+std::pair<std::string, std::string> junit_outcome(const std::string& xml, const std::string& plugin,
+                                                  const std::string& check) {
+  const std::string head = "classname=\"wallbench.compare.dam_break." + plugin + "\" name=\"" + check + "\"";
+  const auto at = xml.find(head);
+  if (at == std::string::npos) return {"", ""};
+  const auto open = xml.find('<', xml.find('>', at));
+  const auto end = xml.find_first_of(" >", open);
+  const std::string tag = xml.substr(open + 1, end - open - 1);
+  std::string message;
+  if (tag == "failure") {
+    const auto m = xml.find("message=\"", open) + 9;
+    message = xml.substr(m, xml.find('"', m) - m);
+  }
+  return {tag, message};
+}
+
+TEST(Compare, BaselinePassesThenABandFailsBothWays) {
   const fs::path dir = scratch("baseline");
   const fs::path out = dir / "out", baseline = dir / "baseline.json";
   const auto base_args = concat({"compare", kDamBreak.string(), "--boundaries", "dynamic", "--out", out.string(),
@@ -184,52 +230,113 @@ TEST(Compare, BaselinePassesThenATighterBoundFails) {
   ASSERT_EQ(r.code, 0) << r.err;
   json b = json::parse(slurp(baseline));
   ASSERT_TRUE(b.contains("rule"));
-  EXPECT_NE(b["rule"].get<std::string>().find("1.25"), std::string::npos) << "the margin rule is in the file";
+  const std::string rule = b["rule"].get<std::string>();
+  EXPECT_NE(rule.find("max(0.25 |m|, floor)"), std::string::npos) << "the margin rule is in the file: " << rule;
+  EXPECT_NE(rule.find("two-sided"), std::string::npos) << rule;
+  EXPECT_EQ(b["margins"]["relative"], 0.25);
   ASSERT_TRUE(b["plugins"].contains("dynamic"));
-  EXPECT_EQ(b["plugins"]["dynamic"]["status"], "ok");
-  EXPECT_TRUE(b["plugins"]["dynamic"].contains("max_escaped_total"));
-  EXPECT_TRUE(b["plugins"]["dynamic"].contains("max_abs_energy_residual_rel"));
+  const json entry = b["plugins"]["dynamic"];
+  EXPECT_EQ(entry["status"], "ok");
+
+  // The written bands follow the rule: counts one-sided, max = ceil(m + max(0.25 m, 2)); the rest
+  // [m - d, m + d] with d = max(0.25 |m|, floor), rounded outward to 3 significant digits.
+  const json measured = json::parse(slurp(out / "comparison.json")).at(0);
+  ASSERT_EQ(measured.at("boundary"), "dynamic");
+  for (const char* count : {"escaped_total", "crossings", "crossed_particles"}) {
+    ASSERT_TRUE(entry.contains(count)) << count << ": " << entry.dump(2);
+    EXPECT_FALSE(entry[count].contains("min")) << "fewer escapes is never a regression: " << entry[count];
+    const double m = measured["penetration"][count].get<double>();
+    EXPECT_EQ(entry[count]["max"].get<double>(), std::ceil(m + std::max(0.25 * m, 2.0))) << count;
+    EXPECT_TRUE(entry[count]["max"].is_number_integer()) << count;
+  }
+  for (const char* energy : {"energy_residual_rel", "energy_residual_max_rel", "energy_mech_rel"}) {
+    ASSERT_TRUE(entry.contains(energy)) << energy << ": " << entry.dump(2);
+    const double m = measured["drift"][energy].get<double>();
+    const double d = std::max(0.25 * std::abs(m), 2e-5);
+    const double lo = entry[energy]["min"].get<double>(), hi = entry[energy]["max"].get<double>();
+    EXPECT_LE(lo, m - d) << energy;
+    EXPECT_GE(hi, m + d) << energy;
+    // outward rounding to 3 significant digits moves a side by less than 1 % of its own size
+    EXPECT_LT(m - d - lo, 0.01 * std::abs(m - d) + 1e-15) << energy;
+    EXPECT_LT(hi - (m + d), 0.01 * std::abs(m + d) + 1e-15) << energy;
+    EXPECT_EQ(entry["measured"][energy], measured["drift"][energy]) << energy;
+  }
+  ASSERT_TRUE(entry.contains("surge_front_rms_error_Z"));
+  EXPECT_FALSE(entry.contains("max_escaped_total")) << "written baselines use the band form";
 
   // The same comparison passes its own baseline.
   r = wallbench(concat(base_args, {"--baseline", baseline.string(), "--junit", (dir / "pass.xml").string()}), dir);
   EXPECT_EQ(r.code, 0) << r.out << r.err;
   const std::string pass = slurp(dir / "pass.xml");
-  EXPECT_NE(pass.find("<testcase classname=\"wallbench.compare.dam_break.dynamic\" name=\"escaped_total\""),
-            std::string::npos) << pass;
+  for (const char* check : {"status", "escaped_total", "crossings", "crossed_particles", "energy_residual_rel",
+                            "energy_residual_max_rel", "energy_mech_rel", "surge_front_rms_error_Z"})
+    EXPECT_EQ(junit_outcome(pass, "dynamic", check).first, "system-out") << check << "\n" << pass;
   EXPECT_EQ(pass.find("<failure"), std::string::npos) << pass;
 
-  // The gate is "measured <= bound": bounds a hair below the measured figures are a regression (exit 1,
-  // a failing JUnit case each), bounds a hair above are not. The runs are deterministic (same
-  // threads, same input), so the figures of the first run repeat to the last bit (JSON keeps 17 digits).
-  const json measured = json::parse(slurp(out / "comparison.json")).at(0);
-  ASSERT_EQ(measured.at("boundary"), "dynamic");
+  // A band is two-sided: a value above it fails, and so does a value below it (a figure that moved
+  // "the good way" by more than the margin: the baseline no longer describes the code). The runs are
+  // deterministic (same threads, same input), so the figures of the first run repeat to the last bit.
   const double escaped = measured.at("penetration").at("escaped_total").get<double>();
-  const double energy_mech = std::abs(measured.at("drift").at("energy_mech_rel").get<double>());
-  // A relative 1e-6 moves a bound off its figure and nowhere else; a zero figure (no particle has
-  // escaped at t = 0.05 s) needs an absolute step.
-  auto just_below = [](double m) { return m > 0 ? m * (1 - 1e-6) : -1e-12; };
-  auto just_above = [](double m) { return m > 0 ? m * (1 + 1e-6) : 1e-12; };
-  b["plugins"]["dynamic"]["max_escaped_total"] = just_below(escaped);
-  b["plugins"]["dynamic"]["max_abs_energy_mech_rel"] = just_below(energy_mech);
+  const double mech = measured.at("drift").at("energy_mech_rel").get<double>();
+  const double residual = measured.at("drift").at("energy_residual_rel").get<double>();
+  ASSERT_NE(mech, 0.0);
+  ASSERT_NE(residual, 0.0);
+  auto nudge = [](double m, double f) { return m * f; };  // a relative 1e-6 moves a side off its figure only
+  // escaped: a measured 0 (no particle has escaped at t = 0.05 s) needs an absolute step
+  b["plugins"]["dynamic"]["escaped_total"] = {{"max", escaped > 0 ? escaped - 0.5 : -0.5}};
+  // energy_mech_rel: the value lies below the band (less energy lost than the baseline allows)
+  b["plugins"]["dynamic"]["energy_mech_rel"] = {{"min", mech + 1e-6 * std::abs(mech)}, {"max", mech + 0.1}};
+  // energy_residual_rel: the value lies above the band
+  b["plugins"]["dynamic"]["energy_residual_rel"] = {{"min", residual - 1.0},
+                                                    {"max", residual - 1e-6 * std::abs(residual)}};
   std::ofstream(baseline) << b.dump(2);
   r = wallbench(concat(base_args, {"--baseline", baseline.string(), "--junit", (dir / "fail.xml").string()}), dir);
   EXPECT_EQ(r.code, 1) << r.out << r.err;
   EXPECT_NE(r.out.find("FAIL dynamic escaped_total"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("FAIL dynamic energy_mech_rel"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("FAIL dynamic energy_residual_rel"), std::string::npos) << r.out;
   const std::string fail = slurp(dir / "fail.xml");
-  EXPECT_NE(fail.find("name=\"escaped_total\" time=\"0\">\n      <failure"), std::string::npos) << fail;
-  EXPECT_NE(fail.find("name=\"energy_mech_rel\" time=\"0\">\n      <failure"), std::string::npos) << fail;
-  EXPECT_NE(fail.find("failures=\"2\""), std::string::npos) << fail;
+  EXPECT_NE(fail.find("failures=\"3\""), std::string::npos) << fail;
+  // Each failure names the check, the figure, the value and the band.
+  const auto [esc_tag, esc_msg] = junit_outcome(fail, "dynamic", "escaped_total");
+  EXPECT_EQ(esc_tag, "failure") << fail;
+  EXPECT_NE(esc_msg.find("escaped_total (summary /penetration/escaped_total) = "), std::string::npos) << esc_msg;
+  EXPECT_NE(esc_msg.find("is above the baseline bound &lt;= "), std::string::npos) << esc_msg;
+  const auto [mech_tag, mech_msg] = junit_outcome(fail, "dynamic", "energy_mech_rel");
+  EXPECT_EQ(mech_tag, "failure") << fail;
+  EXPECT_NE(mech_msg.find("energy_mech_rel (summary /drift/energy_mech_rel) = "), std::string::npos) << mech_msg;
+  EXPECT_NE(mech_msg.find("is below the baseline band ["), std::string::npos) << mech_msg;
+  EXPECT_NE(mech_msg.find("re-measure"), std::string::npos) << mech_msg;
+  const auto [res_tag, res_msg] = junit_outcome(fail, "dynamic", "energy_residual_rel");
+  EXPECT_EQ(res_tag, "failure") << fail;
+  EXPECT_NE(res_msg.find("is above the baseline band ["), std::string::npos) << res_msg;
+  EXPECT_EQ(junit_outcome(fail, "dynamic", "crossings").first, "system-out") << fail;
 
-  b["plugins"]["dynamic"]["max_escaped_total"] = just_above(escaped);
-  b["plugins"]["dynamic"]["max_abs_energy_mech_rel"] = just_above(energy_mech);
+  // Bands a hair outside the figures on both sides pass.
+  b["plugins"]["dynamic"]["escaped_total"] = {{"max", escaped}};
+  b["plugins"]["dynamic"]["energy_mech_rel"] = {{"min", mech - 1e-6 * std::abs(mech)},
+                                                {"max", mech + 1e-6 * std::abs(mech)}};
+  b["plugins"]["dynamic"]["energy_residual_rel"] = {{"min", nudge(residual, residual > 0 ? 1 - 1e-6 : 1 + 1e-6)},
+                                                    {"max", nudge(residual, residual > 0 ? 1 + 1e-6 : 1 - 1e-6)}};
   std::ofstream(baseline) << b.dump(2);
   r = wallbench(concat(base_args, {"--baseline", baseline.string(), "--junit", (dir / "edge.xml").string()}), dir);
   EXPECT_EQ(r.code, 0) << r.out << r.err;
   const std::string edge = slurp(dir / "edge.xml");
-  EXPECT_NE(edge.find("name=\"escaped_total\" time=\"0\">\n      <system-out>"), std::string::npos) << edge;
-  EXPECT_NE(edge.find("name=\"energy_mech_rel\" time=\"0\">\n      <system-out>"), std::string::npos) << edge;
+  for (const char* check : {"escaped_total", "energy_mech_rel", "energy_residual_rel"})
+    EXPECT_EQ(junit_outcome(edge, "dynamic", check).first, "system-out") << check << "\n" << edge;
   EXPECT_EQ(edge.find("<failure"), std::string::npos) << edge;
+
+  // Hand-written baselines in the first format still work: max_X bounds X, max_abs_X bounds |X|.
+  b["plugins"]["dynamic"] = {{"status", "ok"},
+                             {"max_escaped_total", escaped > 0 ? escaped - 0.5 : -0.5},
+                             {"max_abs_energy_mech_rel", std::abs(mech) * (1 + 1e-6)}};
+  std::ofstream(baseline) << b.dump(2);
+  r = wallbench(concat(base_args, {"--baseline", baseline.string(), "--junit", (dir / "old.xml").string()}), dir);
+  EXPECT_EQ(r.code, 1) << r.out << r.err;
+  const std::string old_format = slurp(dir / "old.xml");
+  EXPECT_EQ(junit_outcome(old_format, "dynamic", "escaped_total").first, "failure") << old_format;
+  EXPECT_EQ(junit_outcome(old_format, "dynamic", "energy_mech_rel").first, "system-out") << old_format;
+  EXPECT_NE(old_format.find("within the baseline band [-"), std::string::npos) << "|X| <= v is the band [-v, v]";
 
   // A status the baseline does not allow is a regression too (the case is killed by a timeout).
   b = json::parse(slurp(baseline));
@@ -240,6 +347,97 @@ TEST(Compare, BaselinePassesThenATighterBoundFails) {
                  baseline.string()}, dir);
   EXPECT_EQ(r.code, 1) << r.out << r.err;
   EXPECT_NE(r.out.find("FAIL dynamic status: status timeout, baseline allows ok"), std::string::npos) << r.out;
+}
+
+// --write-baseline on an existing file keeps the other plugins' entries (and every note), and drops
+// their bounds on figures that no longer exist so that the file stays readable.
+TEST(Compare, WriteBaselineUpdatesAnOldFile) {
+  const fs::path dir = scratch("updatebaseline");
+  const fs::path out = dir / "out", baseline = dir / "baseline.json";
+  std::ofstream(baseline) << R"({"rule": "old", "margins": {"factor": 1.25},
+    "plugins": {"ghost_tangent": {"status": "ok", "max_escaped_total": 3, "max_abs_bottom_pressure_rel_error": 0.01,
+                                  "note": "kept"},
+                "dynamic": {"status": "ok", "max_escaped_total": 3, "note": "why dynamic moved"}}})";
+  const auto base_args = concat({"compare", kDamBreak.string(), "--boundaries", "dynamic", "--out", out.string(),
+                                 "--no-plots"}, kTiny);
+  Result r = wallbench(concat(base_args, {"--write-baseline", baseline.string()}), dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("dropped /plugins/ghost_tangent/max_abs_bottom_pressure_rel_error"), std::string::npos) << r.err;
+  const json b = json::parse(slurp(baseline));
+  EXPECT_NE(b["rule"].get<std::string>(), "old");
+  EXPECT_FALSE(b["margins"].contains("factor"));
+  EXPECT_EQ(b["plugins"]["ghost_tangent"]["max_escaped_total"], 3);
+  EXPECT_EQ(b["plugins"]["ghost_tangent"]["note"], "kept");
+  EXPECT_FALSE(b["plugins"]["ghost_tangent"].contains("max_abs_bottom_pressure_rel_error"));
+  EXPECT_EQ(b["plugins"]["dynamic"]["note"], "why dynamic moved");
+  EXPECT_FALSE(b["plugins"]["dynamic"].contains("max_escaped_total")) << "a re-measured entry is replaced";
+  EXPECT_TRUE(b["plugins"]["dynamic"]["energy_residual_rel"].contains("min"));
+  // and it is a valid baseline for the comparison it came from
+  r = wallbench(concat(base_args, {"--baseline", baseline.string()}), dir);
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+}
+
+// The hydrostatic field's columns, the probes' columns and n_used appear when (and only when) some
+// row has the figure, each with its legend.
+TEST(Compare, ValidationColumnsFollowTheScenario) {
+  const fs::path dir = scratch("columns");
+  {
+    const fs::path out = dir / "hydrostatic";
+    const Result r = wallbench({"compare", (kSource / "experiments" / "hydrostatic.json").string(), "--boundaries",
+                                "dynamic", "--out", out.string(), "--no-plots", "--set", "resolution.dx=0.1", "--set",
+                                "time.end=0.1", "--set", "validation.hydrostatic.settle_time=0.05"}, dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const std::string csv = slurp(out / "comparison.csv");
+    EXPECT_NE(csv.find(",hydrostatic_intercept_rel_error,hydrostatic_slope_rel_error,hydrostatic_wall_load_rel_error,"
+                       "hydrostatic_near_wall_row_anomaly,"), std::string::npos) << csv;
+    EXPECT_EQ(csv.find("surge_front"), std::string::npos) << csv;
+    EXPECT_EQ(csv.find("n_used"), std::string::npos) << "only dynamic ran: " << csv;
+    const std::string md = slurp(out / "comparison.md");
+    EXPECT_NE(md.find("| row-1 anomaly |"), std::string::npos) << md;
+    EXPECT_NE(md.find("- **row-1 anomaly**: p_row/(ρ0 g (η - z_row)) - 1 for the FIRST particle row next to the "
+                      "bottom wall only"), std::string::npos) << md;
+    EXPECT_NE(md.find("not the field"), std::string::npos) << md;
+  }
+  {
+    // the front's shift and slope need a few reference points (T ≤ 0.84 by t = 0.2 s)
+    const fs::path out = dir / "front";
+    const Result r = wallbench({"compare", kDamBreak.string(), "--boundaries", "dynamic", "--out", out.string(),
+                                "--no-plots", "--set", "resolution.dx=0.1", "--set", "time.end=0.2"}, dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const std::string csv = slurp(out / "comparison.csv");
+    EXPECT_NE(csv.find(",surge_front_rms_error_Z,surge_front_max_error_Z,surge_front_time_shift_T,"
+                       "surge_front_rms_error_Z_shifted,surge_front_slope_dZdT,surge_front_slope_dZdT_reference,"),
+              std::string::npos) << csv;
+    const std::string md = slurp(out / "comparison.md");
+    EXPECT_NE(md.find("| front dZ/dT sim / M&M |"), std::string::npos) << md;
+    const json row = json::parse(slurp(out / "comparison.json")).at(0);
+    char cell[64];
+    std::snprintf(cell, sizeof cell, "| %.3f / %.3f |", row["validation"]["surge_front"]["slope_dZdT"].get<double>(),
+                  row["validation"]["surge_front"]["slope_dZdT_reference"].get<double>());
+    EXPECT_NE(md.find(cell), std::string::npos) << "a paired cell, simulation / experiment: " << cell << "\n" << md;
+    EXPECT_EQ(csv.find("hydrostatic_"), std::string::npos) << csv;
+  }
+  {
+    const fs::path out = dir / "lobovsky";
+    const Result r = wallbench({"compare", (kSource / "experiments" / "lobovsky_dam_break.json").string(),
+                                "--boundaries", "dynamic,catenary_2np", "--out", out.string(), "--no-plots", "--set",
+                                "resolution.dx=0.03"}, dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const std::string csv = slurp(out / "comparison.csv");
+    EXPECT_NE(csv.find(",probe_P1_rms_error_over_rhogH,probe_P1_first_peak_p_over_rhogH,"
+                       "probe_P1_reference_first_peak_p_over_rhogH,probe_P1_first_peak_T,probe_P1_reference_first_peak_T,"
+                       "probe_P1_max_p_over_rhogH,"), std::string::npos) << csv;
+    EXPECT_NE(csv.find(",n_used,"), std::string::npos) << "catenary_2np fitted a well to the box: " << csv;
+    const std::string md = slurp(out / "comparison.md");
+    EXPECT_NE(md.find("| P1 peak/ρgH sim / exp |"), std::string::npos) << md;
+    const json rows = json::parse(slurp(out / "comparison.json"));
+    for (const auto& row : rows) {
+      if (row.at("boundary") != "catenary_2np") continue;
+      const auto n = row["boundary_summary"]["fitted_shape"]["n"];
+      EXPECT_NE(md.find(" | " + std::to_string(n.get<long long>()) + " |\n"), std::string::npos)
+          << "n_used is the last column: " << md;
+    }
+  }
 }
 
 TEST(Compare, TimedOutCaseIsReportedAndTheComparisonCompletes) {

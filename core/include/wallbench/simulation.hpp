@@ -50,7 +50,8 @@ struct SettleReport {
   bool enabled = false;
   double duration = 0.0;             // simulated settle time (s)
   std::int64_t steps = 0;
-  std::string ended_by;              // "kinetic" (criterion met) or "time_limit"
+  std::string ended_by;              // "kinetic" (criterion met), "time_limit", "step_limit" or "diverged"
+  bool diverged = false;             // the state blew up during the settle: no release, the run stops
   double kinetic_at_release = 0.0;   // K just before release (then set to 0)
   double kinetic_threshold = 0.0;    // kinetic_fraction · M g H
   double wall_work_force = 0.0, wall_work_constraint = 0.0;   // booked during the settle
@@ -58,7 +59,7 @@ struct SettleReport {
   std::int64_t outside_at_release = 0;
   double standoff_min = 0.0;         // least fluid–wall distance at release (m)
   double standoff_first_row = 0.0;   // mean distance of the wall-nearest row at release (m)
-  std::int64_t gate_corrections = 0; // particle-steps in which a particle behind a gate row got past it
+  std::int64_t gate_corrections = 0; // particle-steps in which a particle got past a gate's plane
 };
 class Simulation {
  public:
@@ -66,7 +67,8 @@ class Simulation {
   ~Simulation();
 
   // Places the fluid, sets up the boundary, runs the fair start (scenario.settle) when enabled, and
-  // evaluates the rates and E0 at release. Throws std::runtime_error if the settle diverges.
+  // evaluates the rates and E0 at release. If the settle diverges, settle_report().diverged is set
+  // and nothing is released (the caller reports the run as diverged).
   void initialise();
   // One time step. Returns false when the state became non-finite (the run diverged).
   bool advance();
@@ -113,6 +115,7 @@ class Simulation {
   void sort_by_cell();
   void settle();
   void release();
+  void build_gate_images();
   void hold_at_gates_and_damp(double dt);
   template <class OnOutside> void test_outside(bool full, OnOutside&& on_outside);
   void check_penetration(bool full, bool before_correction);
@@ -136,8 +139,8 @@ class Simulation {
   std::vector<char> escaped_, crossed_;        // per particle id
   std::vector<std::pair<std::int64_t, std::int64_t>> block_ids_;   // [first, last) id of each fluid block
   SettleReport settle_;
-  std::vector<std::vector<char>> gate_rows_;   // per gate, per id: the fixed row of the fair start
-  std::vector<double> gate_x_, gate_y_;   // per id: where the gate rows are held
+  WallParticles settle_wall_;                  // the fair start: plugin wall particles + gate images
+  NeighbourGrid settle_grid_;
   bool settling_ = false;
   EnergyLedger ledger_;
   PenetrationCount penetration_;

@@ -1,10 +1,13 @@
 // Baseline checks, JUnit output and baseline writing for `wallbench compare` (see baseline.hpp).
 #include "wallbench/driver/baseline.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
 #include <fstream>
+#include <iostream>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -16,50 +19,121 @@ namespace wallbench::driver {
 
 namespace {
 
-// The bounds a baseline may hold: "max_<figure>" bounds the value, "max_abs_<figure>" its magnitude.
-struct Bound {
-  const char* key;       // key in the baseline's per-plugin object
-  const char* check;     // check (JUnit test case) name
-  const char* pointer;   // where the figure is in the row
-  bool absolute;         // bound |value| rather than value
-  bool integer;          // a count: margins round up
+// ---- the figures a baseline can gate -------------------------------------------------------------
+// A baseline entry holds, per figure X, its accepted range: "X": {"min": lo, "max": hi} (either
+// side may be absent). Hand-written entries may also use the flat forms "max_X" (X <= v), "min_X"
+// (X >= v) and "max_abs_X" (|X| <= v), the format of the first baselines; several constraints on one
+// figure intersect. Each figure is one check (one JUnit test case) named X.
+struct Figure {
+  const char* name;      // check name and baseline key
+  const char* pointer;   // where the figure is in the row (summary.json + driver block)
+  bool count;            // a particle count: written one-sided (max only), rounded up to an integer
+  bool written;          // --write-baseline bounds it when the run measured it
+  double floor;          // absolute floor of the written half-width: round-off and thread-order noise only
 };
-const Bound kBounds[] = {
-    {"max_escaped_total", "escaped_total", "/penetration/escaped_total", false, true},
-    {"max_outside_max", "outside_max", "/penetration/outside_max", false, true},
-    {"max_abs_energy_residual_rel", "energy_residual_rel", "/drift/energy_residual_rel", true, false},
-    {"max_abs_energy_mech_rel", "energy_mech_rel", "/drift/energy_mech_rel", true, false},
-    {"max_abs_mass_rel", "mass_rel", "/drift/mass_rel", true, false},
-    {"max_abs_momentum_x_rel", "momentum_x_rel", "/drift/momentum_x_rel", true, false},
-    {"max_surge_front_rms_error_Z", "surge_front_rms_error_Z", "/validation/surge_front/rms_error_Z", false, false},
-    {"max_residual_height_rms_error_H", "residual_height_rms_error_H", "/validation/residual_height/rms_error_H",
-     false, false},
-    {"max_abs_bottom_pressure_rel_error", "bottom_pressure_rel_error", "/validation/bottom_pressure/rel_error", true,
-     false},
+const Figure kFigures[] = {
+    // penetration counts: one-sided (fewer escapes is never a regression)
+    {"escaped_total", "/penetration/escaped_total", true, true, 2},
+    {"crossings", "/penetration/crossings", true, true, 2},
+    {"crossed_particles", "/penetration/crossed_particles", true, true, 2},
+    {"outside_max", "/penetration/outside_max", true, false, 2},
+    // energy ledger: two-sided bands (a wall that creates energy moves energy_mech_rel toward 0)
+    {"energy_residual_rel", "/drift/energy_residual_rel", false, true, 2e-5},
+    {"energy_residual_max_rel", "/drift/energy_residual_max_rel", false, true, 2e-5},
+    {"energy_mech_rel", "/drift/energy_mech_rel", false, true, 2e-5},
+    {"wall_work_force_rel", "/drift/wall_work_force_rel", false, false, 2e-5},
+    {"wall_work_constraint_rel", "/drift/wall_work_constraint_rel", false, false, 2e-5},
+    {"mass_rel", "/drift/mass_rel", false, false, 1e-9},
+    {"momentum_x_rel", "/drift/momentum_x_rel", false, false, 1e-3},
+    {"max_depth_over_dx", "/penetration/max_depth_over_dx", false, false, 0.01},
+    // errors against experiments
+    {"surge_front_rms_error_Z", "/validation/surge_front/rms_error_Z", false, true, 0.01},
+    {"surge_front_rms_error_Z_shifted", "/validation/surge_front/rms_error_Z_shifted", false, false, 0.01},
+    {"residual_height_rms_error_H", "/validation/residual_height/rms_error_H", false, true, 0.01},
+    {"hydrostatic_intercept_rel_error", "/validation/hydrostatic_field/intercept_rel_error", false, true, 0.01},
+    {"hydrostatic_slope_rel_error", "/validation/hydrostatic_field/slope_rel_error", false, true, 0.01},
+    {"hydrostatic_wall_load_rel_error", "/validation/hydrostatic_field/wall_load_rel_error", false, true, 0.01},
+    {"hydrostatic_near_wall_row_anomaly", "/validation/hydrostatic_field/near_wall_row_anomaly", false, false, 0.01},
+    {"spurious_velocity", "/validation/spurious_velocity/max_over_sqrt_gH", false, false, 0.01},
 };
 
-// --write-baseline margins: bound = factor x measured + slack. The factor absorbs run-to-run
-// variation (thread count changes the summation order, and a dam break is chaotic enough that
-// individual particles end up elsewhere); the slack keeps a bound of 0 from failing on a single
-// stray particle or on round-off.
-constexpr double kFactor = 1.25;
-struct Slack { const char* key; double value; };
-const Slack kSlack[] = {
-    {"max_escaped_total", 3},          {"max_outside_max", 3},
-    {"max_abs_energy_residual_rel", 2e-3}, {"max_abs_energy_mech_rel", 2e-3},
-    {"max_abs_mass_rel", 1e-6},        {"max_abs_momentum_x_rel", 1e-3},
-    {"max_surge_front_rms_error_Z", 0.02}, {"max_residual_height_rms_error_H", 0.02},
-    {"max_abs_bottom_pressure_rel_error", 0.01},
+// Figures that no longer exist, and what replaced them (an old baseline naming one is bad input
+// with this hint rather than "unknown bound").
+struct Removed { const char* name; const char* replacement; };
+const Removed kRemoved[] = {
+    {"bottom_pressure_rel_error",
+     "validation.bottom_pressure was replaced by validation.hydrostatic_field: bound "
+     "hydrostatic_intercept_rel_error, hydrostatic_slope_rel_error and hydrostatic_wall_load_rel_error instead "
+     "(re-measure with --write-baseline, docs/compare.md)"},
 };
-// Figures a written baseline bounds (when the run measured them). The rest can be added by hand.
-const std::set<std::string> kWritten = {"max_escaped_total", "max_abs_energy_residual_rel", "max_abs_energy_mech_rel",
-                                        "max_surge_front_rms_error_Z", "max_residual_height_rms_error_H",
-                                        "max_abs_bottom_pressure_rel_error"};
 
-double slack_of(const std::string& key) {
-  for (const auto& s : kSlack)
-    if (key == s.key) return s.value;
-  return 0.0;
+// --write-baseline margins: the band m ± max(r |m|, floor) around the measured m.
+constexpr double kRelative = 0.25;
+
+const Figure* figure_named(const std::string& name) {
+  for (const auto& f : kFigures)
+    if (name == f.name) return &f;
+  return nullptr;
+}
+
+// The figure a baseline key constrains, and how: "X" (band object), "max_X", "min_X", "max_abs_X".
+struct KeyForm {
+  std::string figure;
+  enum { Band, Max, Min, MaxAbs } form = Band;
+};
+KeyForm parse_key(const std::string& k) {
+  if (k.rfind("max_abs_", 0) == 0) return {k.substr(8), KeyForm::MaxAbs};
+  // "max_depth_over_dx" is itself a figure name: prefer the figure over the prefix reading.
+  if (figure_named(k)) return {k, KeyForm::Band};
+  if (k.rfind("max_", 0) == 0) return {k.substr(4), KeyForm::Max};
+  if (k.rfind("min_", 0) == 0) return {k.substr(4), KeyForm::Min};
+  return {k, KeyForm::Band};
+}
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// The accepted range of one figure in one baseline entry (the intersection of its constraints).
+struct Band {
+  double lo = -kInf, hi = kInf;
+  bool any = false;
+};
+
+Band band_of(const nlohmann::json& entry, const std::string& figure) {
+  Band b;
+  for (auto it = entry.begin(); it != entry.end(); ++it) {
+    const KeyForm kf = parse_key(it.key());
+    if (kf.figure != figure) continue;
+    const auto& v = *it;
+    switch (kf.form) {
+      case KeyForm::Band:
+        if (!v.is_object()) break;
+        if (v.contains("min")) b.lo = std::max(b.lo, v["min"].get<double>());
+        if (v.contains("max")) b.hi = std::min(b.hi, v["max"].get<double>());
+        b.any = true;
+        break;
+      case KeyForm::Max: b.hi = std::min(b.hi, v.get<double>()); b.any = true; break;
+      case KeyForm::Min: b.lo = std::max(b.lo, v.get<double>()); b.any = true; break;
+      case KeyForm::MaxAbs:
+        b.lo = std::max(b.lo, -std::fabs(v.get<double>()));
+        b.hi = std::min(b.hi, std::fabs(v.get<double>()));
+        b.any = true;
+        break;
+    }
+  }
+  return b;
+}
+
+std::string num(double v) {
+  if (v == kInf) return "inf";
+  if (v == -kInf) return "-inf";
+  if (v == std::floor(v) && std::fabs(v) < 1e15) return std::to_string(static_cast<long long>(v));  // counts
+  return format_number(v, 6);
+}
+
+std::string band_text(const Band& b) {
+  if (b.lo == -kInf) return "bound <= " + num(b.hi);
+  if (b.hi == kInf) return "bound >= " + num(b.lo);
+  return "band [" + num(b.lo) + ", " + num(b.hi) + "]";
 }
 
 std::string xml_escape(const std::string& s) {
@@ -79,20 +153,32 @@ std::string xml_escape(const std::string& s) {
 std::string rule_text() {
   std::ostringstream s;
   s << "A plugin regresses (wallbench compare exits 1) when its status is worse than 'status' "
-       "(ok < diverged < timeout < crashed = failed) or any measured figure exceeds its bound: "
-       "max_X bounds X, max_abs_X bounds |X|. A bound whose figure was not measured fails. "
-       "Written by --write-baseline as bound = "
-    << kFactor << " x |measured| + slack (slack per figure in 'margins'; counts rounded up); "
-       "edit by hand to tighten or loosen, and say why in 'note'. Plugins missing from the baseline are "
-       "reported as skipped, not gated.";
+       "(ok < diverged < timeout < crashed = failed) or a measured figure X leaves its band: "
+       "\"X\": {\"min\": lo, \"max\": hi} requires lo <= X <= hi (a missing side is unbounded); hand-written "
+       "\"max_X\", \"min_X\" and \"max_abs_X\" (|X| <= v) are read too. The band is two-sided on purpose: a figure "
+       "that moves the wrong way is a regression, and one that moves far the other way (energy_mech_rel "
+       "toward 0 because a wall creates energy, an error against experiment that suddenly halves) means the "
+       "baseline no longer describes the code and must be re-measured deliberately. Penetration counts "
+       "(escaped_total, crossings, crossed_particles) have only a max: fewer escapes is never a regression. "
+       "A bound whose figure was not measured fails. Written by --write-baseline around the measured m as "
+       "[m - d, m + d], d = max("
+    << kRelative
+    << " |m|, floor), rounded outward to 3 significant digits; counts: max = ceil(m + max("
+    << kRelative
+    << " m, floor)). The floor (per figure in 'margins') only absorbs round-off and thread-order noise. Edit "
+       "by hand to tighten or loosen, and say why in 'note'. Plugins missing from the baseline are reported "
+       "as skipped, not gated.";
   return s.str();
 }
 
-// A bound a person can read: 3 significant digits, rounded up so it never undercuts the rule.
-double round_up_3(double x) {
-  if (x <= 0) return x;
-  const double scale = std::pow(10.0, std::floor(std::log10(x)) - 2);
-  return std::stod(format_number(std::ceil(x / scale - 1e-9) * scale, 3));
+// A bound a person can read: 3 significant digits, rounded outward (up for a max, down for a min)
+// so that it never undercuts the rule.
+double round_3(double x, bool up) {
+  if (x == 0 || !std::isfinite(x)) return x;
+  const double scale = std::pow(10.0, std::floor(std::log10(std::fabs(x))) - 2);
+  const double q = x / scale;
+  const double r = up ? std::ceil(q - 1e-9) : std::floor(q + 1e-9);
+  return std::stod(format_number(r * scale, 3));
 }
 
 nlohmann::ordered_json ordered(const nlohmann::json& j) { return nlohmann::ordered_json::parse(j.dump()); }
@@ -120,25 +206,41 @@ nlohmann::json load_baseline(const std::filesystem::path& file) {
   if (!b.is_object() || !b.contains("plugins") || !b["plugins"].is_object())
     throw InputError(file.string(), "baseline has no \"plugins\" object",
                      "see docs/compare.md for the format, or write one with --write-baseline");
+  std::string names;
+  for (const auto& f : kFigures) names += std::string(names.empty() ? "" : ", ") + f.name;
   for (auto it = b["plugins"].begin(); it != b["plugins"].end(); ++it) {
     const std::string where = file.string() + ": /plugins/" + it.key();
     if (!it->is_object()) throw InputError(where, "must be an object", "");
     for (auto f = it->begin(); f != it->end(); ++f) {
       const std::string& k = f.key();
+      const std::string at = where + "/" + k;
       if (k == "status") {
         if (!f->is_string() || status_severity(f->get<std::string>()) > 3)
-          throw InputError(where + "/status", "must be one of ok, diverged, timeout, crashed, failed", "");
+          throw InputError(at, "must be one of ok, diverged, timeout, crashed, failed", "");
         continue;
       }
       if (k == "measured" || k == "note") continue;
-      bool known = false;
-      for (const auto& bd : kBounds) known = known || k == bd.key;
-      if (!known) {
-        std::string names;
-        for (const auto& bd : kBounds) names += std::string(names.empty() ? "" : ", ") + bd.key;
-        throw InputError(where + "/" + k, "unknown bound", "use one of status, " + names + ", measured, note");
+      const KeyForm kf = parse_key(k);
+      for (const auto& r : kRemoved)
+        if (kf.figure == r.name) throw InputError(at, std::string("the figure ") + r.name + " no longer exists", r.replacement);
+      if (!figure_named(kf.figure))
+        throw InputError(at, "unknown bound",
+                         "a figure's band is \"X\": {\"min\": lo, \"max\": hi} (or max_X, min_X, max_abs_X) with X one of: " +
+                             names + "; other keys: status, measured, note");
+      if (kf.form == KeyForm::Band) {
+        if (!f->is_object() || f->empty())
+          throw InputError(at, "a band must be an object {\"min\": lo, \"max\": hi} (at least one of them)",
+                           "e.g. \"" + k + "\": {\"min\": -0.3, \"max\": -0.2}");
+        for (auto side = f->begin(); side != f->end(); ++side) {
+          if (side.key() != "min" && side.key() != "max")
+            throw InputError(at + "/" + side.key(), "unknown key in a band", "a band has only \"min\" and \"max\"");
+          if (!side->is_number()) throw InputError(at + "/" + side.key(), "must be a number", "");
+        }
+        if (f->contains("min") && f->contains("max") && (*f)["min"].get<double>() > (*f)["max"].get<double>())
+          throw InputError(at, "min is larger than max: no value could pass", "swap them or fix the numbers");
+      } else if (!f->is_number()) {
+        throw InputError(at, "bound must be a number", "");
       }
-      if (!f->is_number()) throw InputError(where + "/" + k, "bound must be a number", "");
     }
   }
   return b;
@@ -165,21 +267,34 @@ std::vector<Check> check_against_baseline(const nlohmann::json& baseline, const 
     st.message = "status " + r.status + ", baseline allows " + expected +
                  (r.note.empty() ? "" : " (" + r.note + ")");
     checks.push_back(st);
-    for (const auto& bd : kBounds) {
-      if (!entry.contains(bd.key)) continue;
-      const double bound = entry[bd.key].get<double>();
-      Check c{r.spec.boundary, bd.check, true, false, "", 0.0};
-      const auto* v = find_value(row, bd.pointer);
+    for (const auto& fig : kFigures) {
+      const Band band = band_of(entry, fig.name);
+      if (!band.any) continue;
+      Check c{r.spec.boundary, fig.name, true, false, "", 0.0};
+      // "<check> (summary <pointer>) = <value> ..., <band>", plus what the baseline measured.
+      const std::string what = std::string(fig.name) + " (summary " + fig.pointer + ")";
+      std::string then;
+      if (const auto* m = find_value(entry, std::string("/measured/") + fig.name); m && m->is_number())
+        then = "; the baseline measured " + num(m->get<double>());
+      const auto* v = find_value(row, fig.pointer);
       if (!v || !v->is_number()) {
         c.passed = false;
-        c.message = std::string(bd.check) + " not measured (status " + r.status + "), baseline bound " +
-                    format_number(bound, 4);
+        c.message = what + " not measured (status " + r.status + "), baseline " + band_text(band) + then;
       } else {
         const double x = v->get<double>();
-        const double m = bd.absolute ? std::fabs(x) : x;
-        c.passed = std::isfinite(m) && m <= bound;
-        c.message = std::string(bd.absolute ? "|" : "") + bd.check + (bd.absolute ? "|" : "") + " = " +
-                    format_number(m, 4) + (c.passed ? " <= " : " > ") + "bound " + format_number(bound, 4);
+        if (!std::isfinite(x)) {
+          c.passed = false;
+          c.message = what + " = " + num(x) + " is not finite, baseline " + band_text(band) + then;
+        } else if (x > band.hi) {
+          c.passed = false;
+          c.message = what + " = " + num(x) + " is above the baseline " + band_text(band) + then;
+        } else if (x < band.lo) {
+          c.passed = false;
+          c.message = what + " = " + num(x) + " is below the baseline " + band_text(band) + then +
+                      " (moved the other way: if that is a real change, re-measure the baseline)";
+        } else {
+          c.message = what + " = " + num(x) + " within the baseline " + band_text(band) + then;
+        }
       }
       checks.push_back(c);
     }
@@ -251,43 +366,67 @@ void write_baseline(const std::filesystem::path& file, const std::string& scenar
       }
     }
   }
+  if (!b.is_object()) b = nlohmann::json::object();
   if (!b.contains("plugins") || !b["plugins"].is_object()) b["plugins"] = nlohmann::json::object();
   b["rule"] = rule_text();
   b["scenario"] = scenario;
   b["command"] = command;
   b["written"] = now_utc();
-  nlohmann::json margins = {{"factor", kFactor}};
-  for (const auto& s : kSlack) {
-    bool count = false;
-    for (const auto& bd : kBounds) count = count || (bd.integer && std::string(bd.key) == s.key);
-    margins["slack"][s.key] = count ? nlohmann::json(static_cast<long long>(s.value)) : nlohmann::json(s.value);
-  }
-  b["margins"] = margins;
+  // The margins, in reading order (relative, how a band is made, the floors, what is written).
+  nlohmann::ordered_json margins;
+  margins["relative"] = kRelative;
+  margins["band"] = "[m - d, m + d], d = max(relative x |m|, floor), rounded outward to 3 significant digits";
+  margins["counts"] = "max = ceil(m + max(relative x m, floor)), no min: fewer is never a regression";
+  for (const auto& f : kFigures)
+    margins["floor"][f.name] = f.count ? nlohmann::ordered_json(static_cast<long long>(f.floor)) : nlohmann::ordered_json(f.floor);
+  margins["written"] = nlohmann::ordered_json::array();
+  for (const auto& f : kFigures)
+    if (f.written) margins["written"].push_back(f.name);
+  b.erase("margins");
   for (const auto& r : results) {
     if (!r.finished()) continue;
     const auto row = case_row(r);
     nlohmann::json entry = nlohmann::json::object();
     nlohmann::json measured = nlohmann::json::object();
     entry["status"] = r.status;
-    for (const auto& bd : kBounds) {
-      const auto* v = find_value(row, bd.pointer);
+    for (const auto& f : kFigures) {
+      const auto* v = find_value(row, f.pointer);
       if (!v || !v->is_number()) continue;
-      const double x = v->get<double>();
-      if (!std::isfinite(x)) continue;
-      measured[bd.check] = *v;
-      if (!kWritten.count(bd.key)) continue;
-      double bound = kFactor * std::fabs(x) + slack_of(bd.key);
-      if (bd.integer) entry[bd.key] = static_cast<long long>(std::ceil(bound));
-      else entry[bd.key] = round_up_3(bound);
+      const double m = v->get<double>();
+      if (!std::isfinite(m)) continue;
+      measured[f.name] = *v;
+      if (!f.written) continue;
+      if (f.count) {
+        entry[f.name] = {{"max", static_cast<long long>(std::ceil(m + std::max(kRelative * m, f.floor) - 1e-9))}};
+      } else {
+        const double d = std::max(kRelative * std::fabs(m), f.floor);
+        entry[f.name] = {{"min", round_3(m - d, false)}, {"max", round_3(m + d, true)}};
+      }
     }
     entry["measured"] = measured;
     if (b["plugins"].contains(r.spec.boundary) && b["plugins"][r.spec.boundary].contains("note"))
       entry["note"] = b["plugins"][r.spec.boundary]["note"];
     b["plugins"][r.spec.boundary] = entry;
   }
-  // Written in a fixed, readable order (rule first) rather than nlohmann's sorted keys.
+  // Kept entries (plugins not in this comparison) must stay readable: bounds on figures that no
+  // longer exist are dropped, with a warning.
+  for (auto it = b["plugins"].begin(); it != b["plugins"].end(); ++it) {
+    if (!it->is_object()) continue;
+    std::vector<std::string> gone;
+    for (auto f = it->begin(); f != it->end(); ++f)
+      for (const auto& rm : kRemoved)
+        if (f.key() != "measured" && f.key() != "note" && parse_key(f.key()).figure == rm.name) gone.push_back(f.key());
+    for (const auto& k : gone) {
+      std::cerr << "wallbench compare: warning: " << file.string() << ": dropped /plugins/" << it.key() << "/" << k
+                << " (that figure no longer exists; re-measure the plugin)\n";
+      it->erase(k);
+    }
+  }
+  // Written in a fixed, readable order (rule first, figures in catalogue order) rather than
+  // nlohmann's sorted keys.
   nlohmann::ordered_json o;
-  for (const char* k : {"rule", "scenario", "command", "written", "margins"}) o[k] = ordered(b[k]);
+  for (const char* k : {"rule", "scenario", "command", "written"}) o[k] = ordered(b[k]);
+  o["margins"] = margins;
   for (auto it = b.begin(); it != b.end(); ++it)
     if (!o.contains(it.key()) && it.key() != "plugins") o[it.key()] = ordered(*it);
   o["plugins"] = nlohmann::ordered_json::object();
@@ -295,8 +434,17 @@ void write_baseline(const std::filesystem::path& file, const std::string& scenar
     nlohmann::ordered_json e;
     const auto& src = *it;
     if (src.contains("status")) e["status"] = ordered(src["status"]);
-    for (const auto& bd : kBounds)
-      if (src.contains(bd.key)) e[bd.key] = ordered(src[bd.key]);
+    for (const auto& f : kFigures) {
+      if (src.contains(f.name)) {
+        nlohmann::ordered_json band;  // "min" before "max"
+        for (const char* side : {"min", "max"})
+          if (src[f.name].is_object() && src[f.name].contains(side)) band[side] = ordered(src[f.name][side]);
+        e[f.name] = src[f.name].is_object() ? band : ordered(src[f.name]);
+      }
+      for (const std::string flat : {std::string("max_abs_") + f.name, std::string("max_") + f.name,
+                                     std::string("min_") + f.name})
+        if (src.contains(flat)) e[flat] = ordered(src[flat]);
+    }
     for (auto f = src.begin(); f != src.end(); ++f)
       if (!e.contains(f.key())) e[f.key()] = ordered(*f);
     o["plugins"][it.key()] = e;

@@ -71,15 +71,24 @@ std::string md_escape(std::string s) {
   return out;
 }
 
+bool has_figure(const nlohmann::json& row, const std::string& pointer) {
+  if (pointer.empty()) return false;
+  const auto* v = find_value(row, pointer);
+  return v && !v->is_null();
+}
+
 bool any_row_has(const std::vector<nlohmann::json>& rows, const std::string& pointer) {
-  for (const auto& r : rows) {
-    const auto* v = find_value(r, pointer);
-    if (v && !v->is_null()) return true;
-  }
+  for (const auto& r : rows)
+    if (has_figure(r, pointer)) return true;
   return false;
 }
 
-// Every column a table can show, defined once (key, header, JSON pointer, format, legend).
+bool any_row_has(const std::vector<nlohmann::json>& rows, const Column& c) {
+  return any_row_has(rows, c.pointer) || any_row_has(rows, c.pointer2);
+}
+
+// Every column a table can show, defined once (key, header, JSON pointer, format, legend). The
+// per-probe columns are made by probe_columns() below, from the same pattern for every probe.
 const std::vector<Column>& column_catalogue() {
   static const std::vector<Column> all = {
       {"boundary", "boundary", "/boundary", Kind::Text, "the wall treatment (plugin name)"},
@@ -93,20 +102,46 @@ const std::vector<Column>& column_catalogue() {
       {"particle_steps_per_second", "p-steps/s", "/particle_steps_per_second", Kind::Rate,
        "fluid particles x steps / wall seconds (1/s), higher is cheaper"},
       {"peak_memory_mb", "mem MB", "/peak_memory_mb", Kind::MB, "peak resident memory of the run (MB)"},
+      // ---- penetration: after the constraint stage (escaped, out max, out end) and before it
       {"escaped_total", "escaped", "/penetration/escaped_total", Kind::Int,
-       "distinct fluid particles that were ever outside the container (checked every step)"},
+       "distinct fluid particles that were ever outside the container, checked every step AFTER the plugin's "
+       "constraint stage (what the wall finally let through; particles)"},
+      {"crossings", "crossings", "/penetration/crossings", Kind::Int,
+       "particle-steps that ended outside the container BEFORE the plugin's constraint stage (a particle "
+       "outside at the end of 3 steps counts 3): what the integrator and the wall forces let through, "
+       "whether or not a constraint then returned it (particle-steps)"},
+      {"crossed_particles", "crossed", "/penetration/crossed_particles", Kind::Int,
+       "distinct fluid particles that ended at least one step outside BEFORE the constraint stage (particles)"},
+      {"max_depth_over_dx", "depth/dx", "/penetration/max_depth_over_dx", Kind::Err,
+       "deepest distance behind the wall that a fluid particle reached BEFORE the constraint stage, divided "
+       "by the spacing dx (0: none crossed) (1)"},
       {"outside_max", "out max", "/penetration/outside_max", Kind::Int,
-       "largest number of fluid particles outside at one time"},
-      {"outside_final", "out end", "/penetration/outside_final", Kind::Int, "fluid particles outside at the end"},
+       "largest number of fluid particles outside at one time (after the constraint stage)"},
+      {"outside_final", "out end", "/penetration/outside_final", Kind::Int,
+       "fluid particles outside at the end (after the constraint stage)"},
       {"mass_rel", "mass drift", "/drift/mass_rel", Kind::Rel, "(M_end - M_0)/M_0, total fluid mass (1)"},
+      // ---- energy ledger
       {"energy_mech_rel", "E drift", "/drift/energy_mech_rel", Kind::Rel,
        "(K + Φ + U - E0)/E0 at the end: kinetic + potential + internal energy change (1)"},
       {"energy_residual_rel", "E residual", "/drift/energy_residual_rel", Kind::Rel,
-       "(K + Φ + U + D - W - E0)/E0: energy created (+) or destroyed (-) without accounting, D = viscous "
-       "dissipation, W = wall work (1)"},
+       "(K + Φ + U + D - W - E0)/E0 at the end: energy created (+) or destroyed (-) without accounting, "
+       "D = viscous dissipation, W = W_force + W_constr the wall work (1)"},
+      {"energy_residual_max_rel", "E res max", "/drift/energy_residual_max_rel", Kind::Rel,
+       "largest |K + Φ + U + D - W - E0|/E0 over the run (1)"},
+      {"wall_work_force_rel", "W_force", "/drift/wall_work_force_rel", Kind::Rel,
+       "wall work of forces, / E0 at the end: time integral of the power of the wall's accelerations and "
+       "density rates on the fluid (wall particles in the sums and wall terms), booked by the core; < 0: "
+       "the wall took energy out of the fluid (1)"},
+      {"wall_work_constraint_rel", "W_constr", "/drift/wall_work_constraint_rel", Kind::Rel,
+       "wall work of the constraint stage, / E0 at the end: the change of K + Φ made by the plugin's "
+       "position/velocity corrections, summed over the steps (0 for plugins without a constraint) (1)"},
+      {"early_wall_work_rel", "W 0.1 s", "/fair_start/early/wall_work_rel", Kind::Rel,
+       "wall work W_force + W_constr from the release to t = 0.1 s, / E0 (summary fair_start.early): how "
+       "much of the wall work is the start-up transient (1)"},
       {"momentum_x_rel", "Px drift", "/drift/momentum_x_rel", Kind::Rel,
        "horizontal momentum at the end, P_x / (M √(g H)), M fluid mass, H fall height (1); the "
        "scenario is symmetric, so P_x should stay 0"},
+      // ---- resolution study
       {"dx", "dx (m)", "/driver/dx", Kind::Rate, "initial fluid particle spacing (m)"},
       {"order_energy_residual", "E res order", "/driver/order_energy_residual", Kind::Err,
        "observed order of the energy residual against the next coarser spacing, ln(|e_coarse|/|e|)/ln(dx_coarse/dx); "
@@ -114,18 +149,68 @@ const std::vector<Column>& column_catalogue() {
       {"order_energy_mech", "E drift order", "/driver/order_energy_mech", Kind::Err,
        "observed order of the mechanical-energy loss against the next coarser spacing (the artificial viscosity's "
        "dissipation, which shrinks with h at a rate set by the flow) (1)"},
+      // ---- surge front against Martin & Moyce (1952)
       {"surge_front_rms_error_Z", "front rms", "/validation/surge_front/rms_error_Z", Kind::Err,
-       "RMS of Z_sim - Z_M&M, Z = x_front/a, over the Martin & Moyce points with T = t√(2g/a) ≤ T_max (1)"},
+       "RMS of Z_sim - Z_M&M, Z = x_front/a, over the Martin & Moyce points with T = t√(n²g/a) ≤ T_max, "
+       "no time shift (1)"},
       {"surge_front_max_error_Z", "front max", "/validation/surge_front/max_error_Z", Kind::Err,
-       "largest |Z_sim - Z_M&M| over the same points (1)"},
+       "largest |Z_sim - Z_M&M| over the same points, no time shift (1)"},
+      {"surge_front_time_shift_T", "front shift T", "/validation/surge_front/time_shift_T", Kind::Err,
+       "best-fit time shift s (T units) minimising the RMS of Z_sim(T - s) - Z_M&M; s > 0: the simulated "
+       "front is AHEAD of the experiment (1)"},
+      {"surge_front_rms_error_Z_shifted", "front rms@shift", "/validation/surge_front/rms_error_Z_shifted", Kind::Err,
+       "RMS of Z_sim(T - s) - Z_M&M after that shift: the error of the front's shape once the start-up "
+       "offset is removed (1)"},
+      {"surge_front_slope_dZdT", "front dZ/dT sim / M&M", "/validation/surge_front/slope_dZdT", Kind::Err,
+       "front speed: least-squares slope dZ/dT of the simulated front / of the Martin & Moyce points, over "
+       "the points' window (1)",
+       "/validation/surge_front/slope_dZdT_reference", "surge_front_slope_dZdT_reference"},
       {"residual_height_rms_error_H", "height rms", "/validation/residual_height/rms_error_H", Kind::Err,
        "RMS of H_sim - H_M&M, H = η/(n²a) residual column height, vs τ = t√(g/a), M&M table 6 (1)"},
-      {"bottom_pressure_rel_error", "p_bottom err", "/validation/bottom_pressure/rel_error", Kind::Rel,
-       "(p_measured - ρgH)/(ρgH) at the bottom (1)"},
+      // ---- hydrostatic tank: the field (interior fit) and, apart, the row next to the wall
+      {"hydrostatic_intercept_rel_error", "p intercept err", "/validation/hydrostatic_field/intercept_rel_error",
+       Kind::Rel,
+       "a/(ρ0 g η) - 1, a the intercept of p = a + b z fitted to the interior particles (more than 2h "
+       "from every wall and from the free surface, in x_range), η the free-surface height, time-averaged "
+       "after settle_time (1)"},
+      {"hydrostatic_slope_rel_error", "p slope err", "/validation/hydrostatic_field/slope_rel_error", Kind::Rel,
+       "-b/(ρ0 g) - 1 for the slope b of the same interior fit (1)"},
+      {"hydrostatic_wall_load_rel_error", "wall-load err", "/validation/hydrostatic_field/wall_load_rel_error",
+       Kind::Rel, "F·(-ĝ)/(M g) - 1: the walls' total force on the fluid along -g against the fluid's weight (1)"},
+      {"hydrostatic_near_wall_row_anomaly", "row-1 anomaly", "/validation/hydrostatic_field/near_wall_row_anomaly",
+       Kind::Rel,
+       "p_row/(ρ0 g (η - z_row)) - 1 for the FIRST particle row next to the bottom wall only (within dx/2 of "
+       "the lowest particle): the wall treatment's pressure in its contact row, not the field (the field is "
+       "p intercept err and p slope err) (1)"},
       {"spurious_velocity", "v_spurious", "/validation/spurious_velocity/max_over_sqrt_gH", Kind::Rel,
        "largest fluid speed / √(gH) in a tank that should stay at rest (1)"},
+      // ---- the plugin's own facts
+      {"n_used", "n_used", "/boundary_summary/fitted_shape/n", Kind::Int,
+       "exponent n of the 2nP well that catenary_2np fitted to, and used as, a container that is not a 2nP "
+       "well (boundary_summary.fitted_shape.n; – for every other plugin) (1)"},
   };
   return all;
+}
+
+// The columns of one pressure probe: RMS against the experiment, the first peak (value and T)
+// beside the experiment's, and the largest value.
+std::vector<Column> probe_columns(const std::string& name) {
+  const std::string at = "/validation/probes/" + name + "/";
+  return {
+      {"probe_" + name + "_rms_error_over_rhogH", name + " rms/ρgH", at + "rms_error_over_rhogH", Kind::Err,
+       "RMS of p/(ρgH) at probe " + name + " minus the experiment's, at the experiment's points T = t√(g/H) "
+       "in the impact window (1)"},
+      {"probe_" + name + "_first_peak_p_over_rhogH", name + " peak/ρgH sim / exp", at + "first_peak_p_over_rhogH",
+       Kind::Err,
+       "first pressure peak at probe " + name + ", p/(ρgH): the largest value within ΔT = 0.5 after the "
+       "arrival (first T with p/(ρgH) > 0.1), simulation / experiment (the same rule for both) (1)",
+       at + "reference_first_peak_p_over_rhogH", "probe_" + name + "_reference_first_peak_p_over_rhogH"},
+      {"probe_" + name + "_first_peak_T", name + " peak T sim / exp", at + "first_peak_T", Kind::Err,
+       "T = t√(g/H) of that first peak, simulation / experiment (1)", at + "reference_first_peak_T",
+       "probe_" + name + "_reference_first_peak_T"},
+      {"probe_" + name + "_max_p_over_rhogH", "p_max " + name + "/ρgH", at + "max_p_over_rhogH", Kind::Err,
+       "largest pressure at probe " + name + " over the run, divided by ρgH (1)"},
+  };
 }
 
 std::vector<Column> columns(std::initializer_list<const char*> keys) {
@@ -139,31 +224,49 @@ std::vector<Column> columns(std::initializer_list<const char*> keys) {
   return out;
 }
 
-// The columns of the comparison table, in order. Validation and momentum columns appear only when
-// the scenario provides them.
-std::vector<Column> comparison_columns(const std::vector<nlohmann::json>& rows, bool symmetric) {
-  std::vector<Column> cols = columns({"boundary", "status", "fluid_particles", "wall_particles", "steps", "wall_seconds",
-                                      "particle_steps_per_second", "peak_memory_mb", "escaped_total", "outside_max",
-                                      "outside_final", "mass_rel", "energy_mech_rel", "energy_residual_rel"});
-  if (symmetric || any_row_has(rows, "/symmetric")) {
-    bool sym = symmetric;
-    for (const auto& r : rows) sym = sym || r.value("symmetric", false);
-    if (sym)
-      cols.push_back(columns({"momentum_x_rel"}).front());
-  }
-  for (const auto& c : columns({"surge_front_rms_error_Z", "surge_front_max_error_Z", "residual_height_rms_error_H",
-                                 "bottom_pressure_rel_error", "spurious_velocity"}))
-    if (any_row_has(rows, c.pointer)) cols.push_back(c);
+// Appends the columns of `keys` that some row has a figure for.
+void add_present(std::vector<Column>& cols, const std::vector<nlohmann::json>& rows,
+                 std::initializer_list<const char*> keys) {
+  for (const auto& c : columns(keys))
+    if (any_row_has(rows, c)) cols.push_back(c);
+}
+
+std::set<std::string> probe_names(const std::vector<nlohmann::json>& rows) {
   std::set<std::string> probes;
   for (const auto& r : rows) {
     const auto* p = find_value(r, "/validation/probes");
     if (p && p->is_object())
       for (auto it = p->begin(); it != p->end(); ++it) probes.insert(it.key());
   }
-  for (const auto& name : probes)
-    cols.push_back({"probe_" + name + "_max_p_over_rhogH", "p_max " + name + "/ρgH",
-                    "/validation/probes/" + name + "/max_p_over_rhogH", Kind::Err,
-                    "largest pressure at probe " + name + " divided by ρgH (1)"});
+  return probes;
+}
+
+// The columns of the comparison table, in order. The figures that not every summary has (newer
+// penetration and energy figures, validation, momentum, the plugin's own facts) appear only when
+// some row has them.
+std::vector<Column> comparison_columns(const std::vector<nlohmann::json>& rows, bool symmetric) {
+  std::vector<Column> cols = columns({"boundary", "status", "fluid_particles", "wall_particles", "steps", "wall_seconds",
+                                      "particle_steps_per_second", "peak_memory_mb", "escaped_total"});
+  add_present(cols, rows, {"crossings", "crossed_particles", "max_depth_over_dx"});
+  cols.push_back(columns({"outside_max"}).front());
+  cols.push_back(columns({"outside_final"}).front());
+  cols.push_back(columns({"mass_rel"}).front());
+  cols.push_back(columns({"energy_mech_rel"}).front());
+  cols.push_back(columns({"energy_residual_rel"}).front());
+  add_present(cols, rows, {"energy_residual_max_rel", "wall_work_force_rel", "wall_work_constraint_rel",
+                           "early_wall_work_rel"});
+  bool sym = symmetric;
+  for (const auto& r : rows) sym = sym || (r.contains("symmetric") && r["symmetric"].is_boolean() && r["symmetric"].get<bool>());
+  if (sym) cols.push_back(columns({"momentum_x_rel"}).front());
+  add_present(cols, rows, {"surge_front_rms_error_Z", "surge_front_max_error_Z", "surge_front_time_shift_T",
+                           "surge_front_rms_error_Z_shifted", "surge_front_slope_dZdT", "residual_height_rms_error_H",
+                           "hydrostatic_intercept_rel_error", "hydrostatic_slope_rel_error",
+                           "hydrostatic_wall_load_rel_error", "hydrostatic_near_wall_row_anomaly",
+                           "spurious_velocity"});
+  for (const auto& name : probe_names(rows))
+    for (const auto& c : probe_columns(name))
+      if (any_row_has(rows, c)) cols.push_back(c);
+  add_present(cols, rows, {"n_used"});
   return cols;
 }
 
@@ -171,13 +274,18 @@ void write_csv(const std::filesystem::path& file, const std::vector<Column>& col
                const std::vector<nlohmann::json>& rows, const std::vector<std::string>& extra_keys) {
   std::ofstream out(file);
   bool first = true;
-  for (const auto& c : cols) { out << (first ? "" : ",") << c.key; first = false; }
+  for (const auto& c : cols) {
+    out << (first ? "" : ",") << c.key;
+    if (!c.pointer2.empty()) out << "," << c.key2;
+    first = false;
+  }
   for (const auto& k : extra_keys) out << "," << k;
   out << "\n";
   for (const auto& r : rows) {
     first = true;
     for (const auto& c : cols) {
       out << (first ? "" : ",") << csv_escape(format_cell(find_value(r, c.pointer), c.kind, true));
+      if (!c.pointer2.empty()) out << "," << csv_escape(format_cell(find_value(r, c.pointer2), c.kind, true));
       first = false;
     }
     for (const auto& k : extra_keys) out << "," << csv_escape(format_cell(find_value(r, "/driver/" + k), Kind::Text, true));
@@ -185,16 +293,22 @@ void write_csv(const std::filesystem::path& file, const std::vector<Column>& col
   }
 }
 
+std::string markdown_cell(const nlohmann::json& row, const Column& c) {
+  std::string cell = format_cell(find_value(row, c.pointer), c.kind, false);
+  if (!c.pointer2.empty()) cell += " / " + format_cell(find_value(row, c.pointer2), c.kind, false);
+  return md_escape(cell);
+}
+
 std::string markdown_table(const std::vector<Column>& cols, const std::vector<nlohmann::json>& rows) {
   std::ostringstream md;
   md << "|";
-  for (const auto& c : cols) md << " " << c.header << " |";
+  for (const auto& c : cols) md << " " << md_escape(c.header) << " |";
   md << "\n|";
   for (const auto& c : cols) md << (c.kind == Kind::Text ? ":---|" : "---:|");
   md << "\n";
   for (const auto& r : rows) {
     md << "|";
-    for (const auto& c : cols) md << " " << md_escape(format_cell(find_value(r, c.pointer), c.kind, false)) << " |";
+    for (const auto& c : cols) md << " " << markdown_cell(r, c) << " |";
     md << "\n";
   }
   return md.str();
@@ -324,11 +438,19 @@ std::string write_refinement_tables(const std::filesystem::path& dir, const Comp
       add_observed_order(rows[k - 1], rows[k], "/drift/energy_mech_rel", "order_energy_mech");
     }
   }
-  std::vector<Column> cols = columns({"boundary", "dx", "fluid_particles", "status", "escaped_total", "outside_max",
-                                      "energy_residual_rel", "order_energy_residual", "energy_mech_rel",
-                                      "order_energy_mech"});
-  for (const auto& c : columns({"surge_front_rms_error_Z", "residual_height_rms_error_H", "bottom_pressure_rel_error"}))
-    if (any_row_has(rows, c.pointer)) cols.push_back(c);
+  std::vector<Column> cols = columns({"boundary", "dx", "fluid_particles", "status", "escaped_total"});
+  add_present(cols, rows, {"crossings", "crossed_particles", "max_depth_over_dx"});
+  for (const auto& c : columns({"outside_max", "energy_residual_rel", "order_energy_residual"})) cols.push_back(c);
+  add_present(cols, rows, {"energy_residual_max_rel", "wall_work_force_rel", "wall_work_constraint_rel"});
+  for (const auto& c : columns({"energy_mech_rel", "order_energy_mech"})) cols.push_back(c);
+  add_present(cols, rows, {"surge_front_rms_error_Z", "surge_front_time_shift_T", "surge_front_rms_error_Z_shifted",
+                           "residual_height_rms_error_H", "hydrostatic_intercept_rel_error",
+                           "hydrostatic_slope_rel_error", "hydrostatic_wall_load_rel_error",
+                           "hydrostatic_near_wall_row_anomaly"});
+  for (const auto& name : probe_names(rows))
+    for (const auto& c : probe_columns(name))
+      if (c.key == "probe_" + name + "_rms_error_over_rhogH" && any_row_has(rows, c)) cols.push_back(c);
+  add_present(cols, rows, {"n_used"});
   cols.push_back(columns({"wall_seconds"}).front());
   write_csv(dir / "refinement.csv", cols, rows, {"level", "exit_code", "log"});
   std::ofstream(dir / "refinement.json") << nlohmann::json(rows).dump(2) << "\n";

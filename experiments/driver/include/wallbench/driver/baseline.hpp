@@ -1,8 +1,10 @@
 #pragma once
-// The CI gate: a committed baseline (JSON a person can read and edit) holds, per plugin, the worst
-// acceptable value of each figure and the expected status; `--baseline` compares the current rows
-// with it, `--junit` reports every plugin x check as one JUnit test case, `--write-baseline` writes
-// a new baseline from the current rows with the margin rule written into the file.
+// The CI gate: a committed baseline (JSON a person can read and edit) holds, per plugin, the expected
+// status and, per figure, the band it must stay in ({"min", "max"}: two-sided, so a figure moving
+// far "the good way" fails too; penetration counts have a max only); `--baseline` compares the
+// current rows with it, `--junit` reports every plugin x check as one JUnit test case (a failure
+// names the check, the figure, the value and the band), `--write-baseline` writes a new baseline
+// from the current rows with the margin rule written into the file (docs/compare.md).
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -22,7 +24,8 @@ struct Check {
   double seconds = 0.0;      // the case's wall time (reported on its first check)
 };
 
-// Reads and validates a baseline file; throws InputError (unknown keys, wrong types).
+// Reads and validates a baseline file; throws InputError (unknown keys, wrong types, a band with
+// min > max, a figure that no longer exists: the message names its replacement).
 nlohmann::json load_baseline(const std::filesystem::path& file);
 
 // Checks every finished case against the baseline. `all_selected`: the comparison ran every
