@@ -13,7 +13,8 @@
 //                 (0 for treatments that promise non-penetration).
 //   4. Symmetry   a centred column collapsing in the 2nP well (n = 36, α = β = 1): horizontal momentum
 //                 and mirror asymmetry of the particle cloud.
-//   5. Energy     energy-ledger residual over a short dam break (dx = 0.05, 0.6 s).
+//   5. Energy     energy-ledger residual over a short dam break (dx = 0.05, 0.6 s), settled first:
+//                 early wall work, start-up rise, escapes and crossings against their bounds.
 //   6. Checkpoint a checkpoint taken mid-run and resumed into a fresh treatment object reproduces the
 //                 uninterrupted run (positions, velocities, densities by particle id, ≤ 1e-12 relative).
 //   7. Rotated    the single-particle side and corner impacts in the box rotated by 30° (start,
@@ -335,9 +336,9 @@ void impact(const std::string& name, const std::string& case_name, const json& s
   // it did: recorded next to the escapes, so that a zero count is never mistaken for an untouched run.
   const auto returns = "/boundary_summary/run_away_reflections"_json_pointer;
   const double crossings = number_at(r.summary, "/penetration/crossings"_json_pointer);
-  record(name, case_name + "_crossings", crossings, cmd);
+  check_bound(name, case_name + "_crossings", crossings, cmd);
   if (r.summary.contains(returns)) {
-    record(name, case_name + "_run_away_reflections", number_at(r.summary, returns), cmd);
+    check_bound(name, case_name + "_run_away_reflections", number_at(r.summary, returns), cmd);
     // Every return is a particle that ended a step outside: the core, which counts before any
     // correction, must have seen each one (and nothing the plugin did can lower the count).
     EXPECT_GE(crossings, number_at(r.summary, returns)) << name << ": the core saw fewer crossings than the plugin returned";
@@ -416,7 +417,7 @@ TEST_P(Conformance, Symmetry) {
   }
 
   // The wall particles' own asymmetry (markers or particles that join the sums): the sampling of
-  // the curve, not the flow. Diagnostic only.
+  // the curve, not the flow; bounded so that a change of the sampling shows.
   {
     const auto& w = sim.wall();
     double w2 = 0.0;
@@ -425,7 +426,7 @@ TEST_P(Conformance, Symmetry) {
       for (std::size_t j = 0; j < w.size(); ++j) best = std::min(best, std::hypot(-w.x[j] - w.x[i], w.y[j] - w.y[i]));
       w2 += best * best;
     }
-    if (w.size() > 0) record(name(), "symmetry_wall_particles_rms_over_dx", std::sqrt(w2 / w.size()) / dx, cmd);
+    if (w.size() > 0) check_bound(name(), "symmetry_wall_particles_rms_over_dx", std::sqrt(w2 / w.size()) / dx, cmd);
   }
 
   // Cloud symmetry: each particle's distance to the nearest mirrored particle (blind to swaps).
@@ -460,13 +461,13 @@ TEST_P(Conformance, Symmetry) {
     px_max = std::max(px_max, std::abs(px));
     if (!early_done && sim.time() >= t_early) {
       early_done = true;
-      record(name(), "symmetry_pair_rms_over_dx_at_0_2s", asymmetry().pair_rms, cmd);
+      check_bound(name(), "symmetry_pair_rms_over_dx_at_0_2s", asymmetry().pair_rms, cmd);
     }
   }
   const Asymmetry a = asymmetry();
   const double cloud_rms = a.cloud_rms, pair_rms = a.pair_rms;
-  record(name(), "symmetry_escaped_total", static_cast<double>(sim.penetration().escaped_total), cmd);
-  record(name(), "symmetry_cloud_max_over_dx", a.cloud_max, cmd);
+  check_bound(name(), "symmetry_escaped_total", static_cast<double>(sim.penetration().escaped_total), cmd);
+  check_bound(name(), "symmetry_cloud_max_over_dx", a.cloud_max, cmd);
   check_bound(name(), "symmetry_momentum_x_abs_max_rel", px_max / p_scale, cmd);
   check_bound(name(), "symmetry_cloud_rms_over_dx", cloud_rms, cmd);
   check_bound(name(), "symmetry_pair_rms_over_dx", pair_rms, cmd);
@@ -481,9 +482,15 @@ TEST_P(Conformance, EnergyLedger) {
   const std::string cmd = short_command(name(), "experiments/dam_break.json", sets);
   ASSERT_EQ(r.result.exit_code, 0) << r.command << "\n" << r.result.output;
   ASSERT_EQ(r.summary.value("status", ""), "ok") << r.summary.dump(2);
-  record(name(), "dam_break_escaped_total", number_at(r.summary, "/penetration/escaped_total"_json_pointer), cmd);
+  check_bound(name(), "dam_break_escaped_total", number_at(r.summary, "/penetration/escaped_total"_json_pointer), cmd);
   check_bound(name(), "energy_residual_rel", std::abs(number_at(r.summary, "/drift/energy_residual_rel"_json_pointer)), cmd);
   check_bound(name(), "energy_residual_max_rel", number_at(r.summary, "/drift/energy_residual_max_rel"_json_pointer), cmd);
+  // The fair start (docs/core.md): from release to t = 0.1 s the wall does at most what its own
+  // settled standoff stores, and no jet is thrown up a wall at release.
+  ASSERT_EQ(r.summary.value("/fair_start/settle/enabled"_json_pointer, false), true) << "the dam break must settle before release";
+  check_bound(name(), "dam_break_early_wall_work_abs_rel", std::abs(number_at(r.summary, "/fair_start/early/wall_work_rel"_json_pointer)), cmd);
+  check_bound(name(), "dam_break_early_top_rise_over_dx", number_at(r.summary, "/fair_start/early/top_rise_over_dx"_json_pointer), cmd);
+  check_bound(name(), "dam_break_crossings", number_at(r.summary, "/penetration/crossings"_json_pointer), cmd);
 }
 
 // 6. ----------------------------------------------------------------------------------------------

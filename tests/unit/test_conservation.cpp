@@ -84,3 +84,24 @@ TEST(Conservation, LedgerClosesWithViscosity) {
   EXPECT_GT(L.dissipated, 1e-3 * L.e0);                   // viscosity did act
   EXPECT_LT(std::abs(L.residual()), 0.05 * L.dissipated);  // and the ledger accounts for it
 }
+
+TEST(Conservation, LedgerClosesWithDeltaSph) {
+  // δ-SPH (Molteni & Colagrossi 2009) changes ρ, hence U = Σ m e(ρ); the core books that change,
+  // Σ m (P/ρ²) ρ̇_δ dt, in D (docs/core.md). So with δ on, D grows by the diffusion's share and the
+  // residual stays at integration error — were it not booked, the residual would carry it.
+  auto run = [](double delta) {
+    auto spec = free_blob(0.1, 0.2, 0.1);
+    spec["physics"]["delta_sph"] = delta;
+    auto sim_ptr = make(spec, "ledger_delta" + std::to_string(delta));
+    Simulation& sim = *sim_ptr;
+    while (sim.time() < 0.1) EXPECT_TRUE(sim.advance());
+    sim.measure_energy();
+    return sim.ledger();
+  };
+  const EnergyLedger off = run(0.0), on = run(0.1);
+  std::printf("D without delta %.4e, with delta %.4e; residual with delta %.3e (E0 %.4e)\n", off.dissipated, on.dissipated,
+              on.residual(), on.e0);
+  EXPECT_GT(on.dissipated, off.dissipated);                        // the diffusion did work on U
+  EXPECT_LT(std::abs(on.residual()), 0.05 * on.dissipated);        // and the ledger accounts for it
+  EXPECT_LT(std::abs(on.residual()), 0.05 * (on.dissipated - off.dissipated) + std::abs(off.residual()) * 2.0);
+}
