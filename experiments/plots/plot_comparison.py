@@ -17,8 +17,8 @@ overlaid:
                          shift, and the front speed dZ/dT against Martin & Moyce's
   hydrostatic.png        the hydrostatic field per plugin: interior intercept and slope errors, wall
                          load, and apart the row-1 (near-wall row) anomaly
-  probes.png             p/(rho g H) at each wall probe against t sqrt(g/H) (Buchner 2002 data for
-                         the Colagrossi & Landrini dam break)
+  probes.png             p/(rho g H) of each wall sensor against t sqrt(g/H), with the experiment its
+                         scenario names (Buchner 2002, Lobovsky et al. 2014)
   snapshot_<plugin>.png  particles at four times, fluid coloured by pressure, wall particles grey
   cost.png               wall seconds and particle-steps per second
 
@@ -362,6 +362,17 @@ def fig_hydrostatic(cases, out):
                       "Hydrostatic field (time-averaged after settle_time)", out, "hydrostatic.png")
 
 
+def sensor_signal(case, name):
+    """The probe's sensor signal (probe_NAME.csv: face average at the sensor's rate), else the
+    instantaneous series column."""
+    path = os.path.join(case.dir, "probe_%s.csv" % name)
+    if os.path.isfile(path):
+        t, p = read_reference_csv(path)
+        return t, p
+    y = case.column("probe_" + name)
+    return (case.column("t"), y) if y is not None else (None, None)
+
+
 def fig_probes(cases, data_dirs, out):
     cases = [c for c in cases if get(c.row, "validation", "probes")]
     if not cases:
@@ -371,38 +382,46 @@ def fig_probes(cases, data_dirs, out):
         for n in c.row["validation"]["probes"]:
             if n not in names:
                 names.append(n)
-    colagrossi = any("colagrossi" in str(c.row.get("scenario", "")).lower() for c in cases)
-    buchner = find_data("buchner_2002_pressure.csv", data_dirs) if colagrossi else None
     fig, axes = plt.subplots(len(names), 1, figsize=(8, 3.6 * len(names)), squeeze=False)
     for ax, name in zip(axes[:, 0], names):
-        H = None
+        spec = next((p for p in get(cases[0].scenario, "probes", default=[]) or [] if p.get("name") == name), {})
         for i, c in enumerate(cases):
-            y = c.column("probe_" + name)
-            rhogH = get(c.row, "validation", "probes", name, "rhogH_pa")
+            t, y = sensor_signal(c, name)
+            score = get(c.row, "validation", "probes", name, default={}) or {}
+            rhogH = score.get("rhogH_pa")
             if y is None or not isinstance(rhogH, (int, float)) or rhogH <= 0:
                 continue
             H = rhogH / (c.rho0 * c.g)
-            ts = [ti * math.sqrt(c.g / H) for ti in c.column("t")]
-            ax.plot(ts, [v / rhogH for v in y], style_cycle(i), lw=1, label=c.label)
-        point = None
-        for p in get(cases[0].scenario, "probes", default=[]) or []:
-            if p.get("name") == name:
-                point = p.get("point")
-        near_02H = H is None or point is None or abs(point[1] / H - 0.2) < 0.05
-        if buchner and near_02H:
-            bt, bp = read_reference_csv(buchner)
+            label = c.label
+            if isinstance(score.get("rms_error_over_rhogH"), (int, float)):
+                label += " (rms %.2f" % score["rms_error_over_rhogH"]
+                if isinstance(score.get("first_peak_p_over_rhogH"), (int, float)):
+                    label += ", 1st peak %.2f at %.2f" % (score["first_peak_p_over_rhogH"], score["first_peak_T"])
+                label += ")"
+            ax.plot([ti * math.sqrt(c.g / H) for ti in t], [v / rhogH for v in y], style_cycle(i), lw=1, label=label)
+        ref = get(spec, "reference", "data")
+        ref_file = find_data(os.path.basename(ref), data_dirs) if ref else None
+        if ref_file:
+            bt, bp = read_reference_csv(ref_file)
             pairs = sorted(zip(bt, bp))
             ax.plot([q[0] for q in pairs], [q[1] for q in pairs], "ko", ms=3, mfc="none",
-                    label="Buchner (2002) experiment, y = 0.2H")
-        # coarse runs can spike far outside the physical range; keep the comparison readable
+                    label="experiment (%s)" % os.path.basename(ref_file))
+        window = get(spec, "reference", "window_T")
+        if isinstance(window, list) and len(window) == 2:
+            ax.axvspan(window[0], window[1], color="0.9", zorder=0)
+        # the water-hammer peak of a weakly-compressible model spikes far above the experiment: clip
         lo, hi = ax.get_ylim()
         ax.set_ylim(max(lo, -1.0), min(hi, 3.0))
         ax.set_xlabel(r"$t\sqrt{g/H}$")
         ax.set_ylabel(r"$p/(\rho g H)$ (clipped to [-1, 3])")
+        point = spec.get("point")
         where = " at (%.3g, %.3g) m" % tuple(point) if point else ""
-        ax.set_title("Wall pressure probe %s%s" % (name, where))
+        face = spec.get("face_length")
+        rate = spec.get("sample_rate_hz")
+        sensor = ", face %.3g m, %g Hz" % (face, rate) if face else ""
+        ax.set_title("Wall pressure sensor %s%s%s (grey: scored window)" % (name, where, sensor), fontsize=9)
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
+        ax.legend(fontsize=7)
     fig.tight_layout()
     return save(fig, out, "probes.png")
 

@@ -45,7 +45,9 @@ Description
     inside the fluid and push i further out.
 
     Known properties of the published construction (measured; tests/conformance/bounds.json):
-    - Bottom pressure ~20 % high, independent of resolution. The wall force that holds a resting
+    - The row next to the wall reads ~20–37 % high, independent of resolution (the interior field
+      is within 1.4 % of ρ0 g η: the tank's near-wall anomaly +37 %, intercept +1.4 %, slope +0.8 %,
+      dx = 0.05, settled). The wall force that holds a resting
       column acts on the first row only (its ghosts are within reach, d < h) and is 2 m_i p_i/ρ_i² S per
       particle, S = Σ_G ω ∂W/∂n over its one ghost row at distance dx. Supporting the column's weight
       ρ g H dx per particle column needs p_1 = ρ g H / (2 dx³ S). For Wendland C2, h = 1.3 dx, a first-
@@ -54,7 +56,7 @@ Description
       1.35 / 1.08 / 1.20 ρ g H. The deficit is the mirror rows of the deeper fluid rows, which this
       wall leaves out by construction (its contribution "depends only on the fluid particle's own
       position", dissertation §5.1.3): a fixed fraction of the kernel, so it does not shrink with dx.
-      Measured +22.6 % (dx 0.05), +24.7 % (0.025), +22.7 % (0.02).
+      Measured on the old one-row figure +22.6 % (dx 0.05), +24.7 % (0.025), +22.7 % (0.02).
     - Not impermeable near d → 0. The image force on i is ∝ W′(2d) → 0 at the wall, while i's fluid
       neighbours still push it: a particle of a 4×4 blob thrown at 2√(gH) was traced at d = 0.02 dx,
       pushed through the bottom by five neighbours at 0.9 m/s (and it came back). The dissertation's

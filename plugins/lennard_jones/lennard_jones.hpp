@@ -54,8 +54,11 @@ Description
     feels anything) — the known drawback that Monaghan–Kos and Monaghan 2005 fix.
 
 Measured (wallbench run --threads 1, defaults)
-    hydrostatic dx = 0.05, 3 s: escaped 0, outside_max 0, bottom pressure +15.6 % of ρgH.
-    dam break dx = 0.04, 1.5 s: escaped 0, energy residual 3.4e-4, surge front rms ΔZ 0.085.
+    hydrostatic dx = 0.05, 3 s, settled first: escaped 0, crossings 0; interior field intercept
+      +1.4 %, slope +1.1 % of ρ0 g; the row next to the wall +35 % (near-wall anomaly); wall load
+      balances the weight to 4e-5; spurious speed 0.014 √(gH).
+    dam break dx = 0.04, 1.5 s, fair start: escaped 0, crossings 0, energy residual 3.2e-4, surge
+      front rms ΔZ 0.096 (0.050 after its best-fit shift of 0.075 T), W(0.1 s) 4e-4 E0.
     dam break dx = 0.02, 2.0 s: escaped 0, energy residual 2.5e-4, surge front rms ΔZ 0.15.
 
 Usage

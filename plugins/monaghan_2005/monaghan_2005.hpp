@@ -37,8 +37,12 @@ Description
     changes by the wall impulse by design. No fluid–wall viscosity (free slip), as published.
 
 Measured (wallbench run --threads 1, defaults)
-    hydrostatic dx = 0.05, 3 s: escaped 0, outside_max 0, bottom pressure +20.5 % of ρgH.
-    dam break dx = 0.04, 1.5 s: escaped 0, energy residual 4.5e-4, surge front rms ΔZ 0.60.
+    hydrostatic dx = 0.05, 3 s, settled first: escaped 0, crossings 0; interior field intercept
+      +2.9 %, slope +3.5 % of ρ0 g; the row next to the wall +17 % (near-wall anomaly; what the old
+      one-row "bottom pressure +20 %" measured); wall load to 0.2 %; spurious speed 0.06 √(gH).
+    dam break dx = 0.04, 1.5 s, fair start: escaped 0, crossings 0, energy residual 1.3e-4, surge
+      front rms ΔZ 0.21 (0.079 after its best-fit shift of 0.18 T; 0.60 when it started inside its
+      repulsive range, before the fair start), W(0.1 s) 0.026 E0 — its settled standoff's energy.
     dam break dx = 0.02, 2.0 s: escaped 0, energy residual 4.5e-4, surge front rms ΔZ 0.50.
     The front runs ahead of Martin & Moyce from the start (free slip, no wall viscosity).
 

@@ -59,7 +59,12 @@ Description
 Measured (wallbench run --threads 1)
     hydrostatic dx = 0.05, 3 s, published_2pi: escaped 66, outside_max 38 — the bottom
       row sits at the P = 0 midpoints and falls through; the pressure check is meaningless then.
-    hydrostatic dx = 0.05, 3 s, sphysics_pi (default): escaped 0, outside_max 0, bottom pressure +51 %.
+    hydrostatic dx = 0.05, 3 s, sphysics_pi (default), settled first: escaped 0, crossings 0;
+      interior field intercept +3.1 %, slope +4.0 % of ρ0 g; the row next to the wall +41 %
+      (near-wall anomaly; the old one-row "bottom pressure +51 %"); spurious speed 0.09 √(gH).
+    dam break dx = 0.04, 1.5 s, fair start: escaped 0, crossings 0, energy residual 1.2e-5, front
+      rms ΔZ 0.25 (0.074 after its best-fit shift of 0.22 T; 0.60 without the fair start),
+      W(0.1 s) 0.035 E0 — its settled standoff's energy (0.018 at dx = 0.02).
     dam break dx = 0.04, 1.5 s, published_2pi: escaped 16, energy residual 1.1e-3, front rms ΔZ 0.69;
       sphysics_pi: escaped 0, residual 2.5e-4, front rms ΔZ 0.60.
     dam break dx = 0.02, 2.0 s, published_2pi: escaped 58, outside_max 46, residual 9.9e-4,

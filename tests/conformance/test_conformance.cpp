@@ -5,9 +5,9 @@
 //
 //   1. Info       loads; name/version/API version/summary/reference; every parameter has a unit and a
 //                 description; an unknown parameter is rejected naming the known ones; defaults create.
-//   2. Hydrostatic  1 m of water in a 2 m tank for 3 s (experiments/hydrostatic.json, dx = 0.05): no
-//                 fluid particle ever outside; bottom pressure after settling within the plugin's
-//                 recorded bound of ρgH.
+//   2. Hydrostatic  1 m of water in a 2 m tank for 3 s (experiments/hydrostatic.json, dx = 0.05,
+//                 settled first): no fluid particle ever outside or crossing; the pressure field
+//                 (interior fit, wall load, near-wall row), spurious speed, residual within bounds.
 //   3. Impact     one particle, a 4×4 blob, and one particle into a corner, thrown at 2√(gH) (H = 1 m:
 //                 6.264 m/s), gravity on: escaped particles against the plugin's recorded figure
 //                 (0 for treatments that promise non-penetration).
