@@ -86,11 +86,14 @@ struct SeriesRow {
 
 class SeriesWriter {
  public:
-  SeriesWriter(const fs::path& file, const std::vector<ProbeSpec>& probes) : out_(file) {
+  SeriesWriter(const fs::path& file, const std::vector<ProbeSpec>& probes, bool hydrostatic) : out_(file), hydrostatic_(hydrostatic) {
     out_ << "t,step,dt,kinetic,potential,internal,dissipated,wall_work,energy_residual,mass,momentum_x,momentum_y,"
             "angular_momentum,outside_now,escaped_total,front_x,residual_height,wall_work_force,wall_work_constraint,"
             "crossings,crossed_particles,max_depth_over_dx,fluid_top";
     for (const auto& p : probes) out_ << ",probe_" << p.name;
+    if (hydrostatic_)
+      out_ << ",free_surface_height,p_interior_intercept,p_interior_slope,p_intercept_rel_error,p_slope_rel_error,"
+              "wall_load_rel_error,near_wall_row_pressure,near_wall_row_anomaly";
     out_ << '\n' << std::setprecision(12);
   }
   void write(const SeriesRow& r) {
@@ -100,12 +103,19 @@ class SeriesWriter {
          << r.wall_work_force << ',' << r.wall_work_constraint << ',' << r.crossings << ',' << r.crossed_particles << ','
          << r.max_depth_over_dx << ',' << r.fluid_top;
     for (double p : r.probes) out_ << ',' << p;
+    if (hydrostatic_) {
+      const auto& h = r.hydrostatic;
+      out_ << ',' << h.free_surface_height << ',' << h.interior_intercept << ',' << h.interior_slope << ','
+           << h.intercept_rel_error << ',' << h.slope_rel_error << ',' << h.wall_load_rel_error << ','
+           << h.near_wall_row_pressure << ',' << h.near_wall_row_anomaly;
+    }
     out_ << '\n';
     out_.flush();  // a partial run keeps every row written so far
   }
 
  private:
   std::ofstream out_;
+  bool hydrostatic_;
 };
 
 // The probe's face average now (wallbench/pressure_sensor.hpp), tangent from the wall at the point.
@@ -156,10 +166,8 @@ SeriesRow sample(Simulation& sim) {
   for (const auto& p : s.probes) r.probes.push_back(sensor_reading(sim, p));
   if (s.hydrostatic.enabled) {
     r.max_speed = diagnostics::max_speed(sim);
-    if (r.t >= s.hydrostatic.settle_time) {
-      r.hydrostatic = hydrostatic_sample(sim);
-      r.hydrostatic_sampled = true;
-    }
+    r.hydrostatic = hydrostatic_sample(sim);               // every row, for series.csv
+    r.hydrostatic_sampled = r.t >= s.hydrostatic.settle_time;  // averaged into the summary
   }
   return r;
 }
@@ -337,7 +345,7 @@ int run_case(const RunOptions& opt) {
       {"status", "running"}};
   write_file_atomically(out / "run.json", manifest.dump(2));
 
-  SeriesWriter series(out / "series.csv", scenario.probes);
+  SeriesWriter series(out / "series.csv", scenario.probes, scenario.hydrostatic.enabled);
   std::unique_ptr<VtkSeries> vtk = opt.write_vtk ? std::make_unique<VtkSeries>(out) : nullptr;
   std::vector<SeriesRow> rows;
   const auto& T = scenario.time;

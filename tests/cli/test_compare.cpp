@@ -397,6 +397,11 @@ TEST(Compare, ValidationColumnsFollowTheScenario) {
     EXPECT_NE(md.find("- **row-1 anomaly**: p_row/(ρ0 g (η - z_row)) - 1 for the FIRST particle row next to the "
                       "bottom wall only"), std::string::npos) << md;
     EXPECT_NE(md.find("not the field"), std::string::npos) << md;
+    // The field's figures are in the run's series too, every row.
+    const std::string series = slurp(out / "dynamic" / "series.csv");
+    const std::string header = series.substr(0, series.find('\n'));
+    EXPECT_NE(header.find(",free_surface_height,p_interior_intercept,p_interior_slope,p_intercept_rel_error,p_slope_rel_error,"
+                          "wall_load_rel_error,near_wall_row_pressure,near_wall_row_anomaly"), std::string::npos) << header;
   }
   {
     // the front's shift and slope need a few reference points (T ≤ 0.84 by t = 0.2 s)
