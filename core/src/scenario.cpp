@@ -322,6 +322,7 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
   s.physics.beta = ph.number("beta", 0.0);
   s.physics.eta_factor = ph.positive("eta_factor", 0.1);
   s.physics.delta_sph = ph.number("delta_sph", 0.0);
+  s.physics.delta_hydrostatic = ph.choice("delta_sph_variant", "molteni_colagrossi", {"molteni_colagrossi", "fourtakas"}) == "fourtakas";
   s.hydrostatic_initial_density = ph.boolean("hydrostatic_initial_density", true);
   if (s.physics.alpha < 0 || s.physics.beta < 0) throw InputError(ph.path("alpha"), "viscosity coefficients must be >= 0", "use alpha ≈ 0.01–0.1, beta = 0 for water");
   if (s.physics.delta_sph < 0) throw InputError(ph.path("delta_sph"), "must be >= 0", "0 (off) or ≈ 0.1");
@@ -336,6 +337,7 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
     for (const geometry::Point2 corner : {b.min, b.max, geometry::Point2{b.min.x, b.max.y}, geometry::Point2{b.max.x, b.min.y}})
       hmax = std::max(hmax, -(gvec.dot(corner)) / gmag - lowest);
   s.physics.max_fall_height = std::max(hmax, s.physics.dx);
+  s.physics.delta_reference_height = lowest + s.physics.max_fall_height;
   s.physics.eos.c0 = c0_given > 0 ? c0_given : c0_factor * std::sqrt(2.0 * gmag * s.physics.max_fall_height);
   if (gmag < 1e-12 && c0_given <= 0)
     throw InputError(ph.path("c0"), "cannot be derived without gravity", "set physics.c0 explicitly for a case without gravity");

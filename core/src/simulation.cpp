@@ -32,6 +32,7 @@ Simulation::Simulation(const Scenario& scenario, std::shared_ptr<BoundaryTreatme
 Simulation::~Simulation() = default;
 
 const std::vector<int>& Simulation::neighbour_counts() const { return rates_prev_->neighbours; }
+const std::vector<double>& Simulation::density_diffusion() const { return rates_prev_->ddiff; }
 
 void Simulation::place_fluid() {
   const auto& ph = scenario_.physics;

@@ -5,7 +5,8 @@
 //   dρ_i/dt = Σ_j m_j v_ij·∇_iW_ij                                     (continuity)
 //   dv_i/dt = −Σ_j m_j (P_i/ρ_i² + P_j/ρ_j² + Π_ij) ∇_iW_ij + g          (momentum)
 //   Π_ij = (−α c̄ φ + β φ²)/ρ̄  if v_ij·x_ij < 0, φ = h v_ij·x_ij/(r² + ϕ²), ϕ = 0.1h   (eqs. 2.44–2.49)
-//   δ-SPH (Molteni & Colagrossi 2009, eq. 9): dρ_i/dt += δ h c0 Σ_j 2(ρ_j − ρ_i) (x_ji·∇_iW_ij)/(r²+ϕ²) V_j
+//   δ-SPH (Molteni & Colagrossi 2009, eq. 9): dρ_i/dt += δ h c0 Σ_j 2(ρ_j − ρ_i) (x_ji·∇_iW_ij)/(r²+ϕ²) V_j;
+//   variant Fourtakas et al. (2019): ρ_j − ρ_i → (ρ_j − ρ_i) − (ρ_j^H − ρ_i^H), ρ^H hydrostatic
 //
 // Each particle gathers over its neighbours (no scatter), so OpenMP needs no atomics, and since
 // every pair term is computed with symmetric expressions, F_ji = −F_ij bitwise: total momentum
@@ -28,9 +29,10 @@ struct Rates {
   std::vector<int> neighbours;    // fluid neighbours within the support (free-surface / spray tests)
   std::vector<double> mu_max;     // max_j |h v_ij·x_ij/(r²+ϕ²)| (viscous time-step criterion)
   std::vector<double> p_over_rho2; // P/ρ² per fluid particle, computed once per evaluation
+  std::vector<double> rho_hydro;  // hydrostatic density at the particle's depth (Fourtakas δ-SPH), else 0
   WallTerms wall;                 // everything the wall adds (core-summed wall particles + plugin terms)
   void resize(std::size_t n) {
-    for (auto* v : {&ax, &ay, &vax, &vay, &drho, &ddiff, &mu_max, &p_over_rho2}) v->assign(n, 0.0);
+    for (auto* v : {&ax, &ay, &vax, &vay, &drho, &ddiff, &mu_max, &p_over_rho2, &rho_hydro}) v->assign(n, 0.0);
     neighbours.assign(n, 0);
     wall.resize_and_zero(n);
   }
@@ -53,8 +55,15 @@ void compute_rates(const K& kernel, const Physics& ph, const FluidParticles& f, 
   const double* __restrict m = f.mass.data();
   const bool with_wall = wall && wgrid && wall->joins_sums && wall->size() > 0;
   double* __restrict pr2 = out.p_over_rho2.data();
+  double* __restrict rho_h = out.rho_hydro.data();
+  const double gmag = ph.gravity_magnitude();
+  const bool hydro = delta_coef > 0.0 && ph.delta_hydrostatic && gmag > 0.0;
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) pr2[i] = p[i] / (rho[i] * rho[i]);
+  for (std::size_t i = 0; i < n; ++i) {
+    pr2[i] = p[i] / (rho[i] * rho[i]);
+    // Fourtakas et al. (2019), eq. 11: ρ^H from the depth below the reference free surface (Tait).
+    if (hydro) rho_h[i] = ph.eos.density(ph.eos.rho0 * gmag * std::max(0.0, ph.delta_reference_height + (ph.gx * x[i] + ph.gy * y[i]) / gmag));
+  }
 
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
@@ -80,8 +89,10 @@ void compute_rates(const K& kernel, const Physics& ph, const FluidParticles& f, 
         vay -= mj * pi_ij * gy;
         mu_max = std::max(mu_max, -mu);
       }
-      if (delta_coef > 0.0)
-        ddiff += delta_coef * 2.0 * (rho[j] - rhoi) * (-(dx * gx + dy * gy)) / (r2 + eta2) * mj / rho[j];
+      if (delta_coef > 0.0) {
+        const double jump = hydro ? (rho[j] - rhoi) - (rho_h[j] - rho_h[i]) : rho[j] - rhoi;
+        ddiff += delta_coef * 2.0 * jump * (-(dx * gx + dy * gy)) / (r2 + eta2) * mj / rho[j];
+      }
       ++count;
     });
     out.ax[i] = ax; out.ay[i] = ay; out.vax[i] = vax; out.vay[i] = vay;

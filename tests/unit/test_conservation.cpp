@@ -105,3 +105,30 @@ TEST(Conservation, LedgerClosesWithDeltaSph) {
   EXPECT_LT(std::abs(on.residual()), 0.05 * on.dissipated);        // and the ledger accounts for it
   EXPECT_LT(std::abs(on.residual()), 0.05 * (on.dissipated - off.dissipated) + std::abs(off.residual()) * 2.0);
 }
+
+TEST(DeltaSph, FourtakasVariantLeavesAColumnAtRestUndiffused) {
+  // A 1 m column with the hydrostatic Tait density, at rest, no wall treatment, evaluated once.
+  // Molteni & Colagrossi's term diffuses ρ_j − ρ_i itself: where the kernel is truncated (the
+  // column's bottom and sides) the hydrostatic gradient is one-sided and is diffused. Fourtakas et
+  // al. (2019) diffuse only the departure from ρ^H, which is zero here up to the lattice's own
+  // placement: ρ^H is evaluated at the same depths the initial density was set from.
+  auto diffusion = [](const std::string& variant) {
+    nlohmann::json spec = {{"name", "column"},
+                           {"container", {{"type", "box"}, {"width", 2.0}, {"height", 2.0}, {"origin", {-1.0, 0.0}}}},
+                           {"fluid", {{{"min", {-0.5, 0.0}}, {"max", {0.5, 1.0}}}}},
+                           {"resolution", {{"dx", 0.05}}},
+                           {"physics", {{"delta_sph", 0.1}, {"delta_sph_variant", variant}}},
+                           {"settle", {{"enabled", false}}},
+                           {"time", {{"end", 0.01}}}};
+    auto sim = make(spec, "delta_" + variant);
+    double worst = 0;
+    for (double d : sim->density_diffusion()) worst = std::max(worst, std::abs(d));
+    // scale: δ h c0 ρ0 g H/c0² / h² — the rate at which a jump of the hydrostatic size would diffuse
+    const auto& ph = sim->physics();
+    return worst / (ph.delta_sph * ph.eos.c0 * ph.eos.rho0 * 9.81 * 1.0 / (ph.eos.c0 * ph.eos.c0) / ph.h);
+  };
+  const double published = diffusion("molteni_colagrossi"), corrected = diffusion("fourtakas");
+  std::printf("max |drho/dt|_delta / scale: Molteni-Colagrossi %.3e, Fourtakas %.3e\n", published, corrected);
+  EXPECT_GT(published, 1e-2);    // the published form diffuses the column's own stratification
+  EXPECT_LT(corrected, 1e-9);    // the corrected one does not (round-off of ρ − ρ^H)
+}

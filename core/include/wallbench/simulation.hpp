@@ -91,6 +91,8 @@ class Simulation {
   const BoundaryTreatment& boundary() const { return *boundary_; }
   // Per fluid particle (current order): fluid neighbours within the support at the last evaluation.
   const std::vector<int>& neighbour_counts() const;
+  // Per fluid particle (current order): the δ-SPH density rate at the last evaluation (kg/m³/s).
+  const std::vector<double>& density_diffusion() const;
   const NeighbourGrid& fluid_grid() const { return fluid_grid_; }
   // Whether fluid particle i (current order) is outside the container (at the last check).
   bool is_outside(std::size_t i) const { return outside_[i] != 0; }
