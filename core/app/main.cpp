@@ -1,4 +1,4 @@
-// wallbench: the one CLI (DESIGN.md "CLI").
+// wallbench: the one CLI (README.md "Command line").
 //   wallbench plugins [--json]
 //   wallbench run SCENARIO.json --boundary NAME [--out DIR] [--set key.path=value ...] [--threads N]
 //   wallbench compare SCENARIO.json [...]           (experiments/driver)

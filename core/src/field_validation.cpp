@@ -47,10 +47,9 @@ class LineAccumulator {
   std::vector<double> xs_, ys_;
 };
 
-// Linear interpolation of a curve sorted by its first member, with exactly the conventions of
-// diagnostics::compare_curve (so that the unshifted figures agree with it to the last bit): a
-// value outside [front, back] is not interpolated (returns false); an exact abscissa takes its
-// sample; otherwise the straight line between the bracketing samples.
+// Linear interpolation of a curve sorted by its first member: a value outside [front, back] is
+// not interpolated (returns false); an exact abscissa takes its sample; otherwise the straight
+// line between the bracketing samples.
 bool interpolate(const Curve& sim, double t, double& value) {
   if (sim.size() < 2 || !(t >= sim.front().first) || t > sim.back().first) return false;
   auto hi = std::lower_bound(sim.begin(), sim.end(), t, [](const auto& a, double v) { return a.first < v; });
@@ -64,13 +63,23 @@ bool interpolate(const Curve& sim, double t, double& value) {
   return true;
 }
 
-struct ShiftedError { double rms = NAN, max = NAN; int points = 0; };
+double mean_of_finite(const std::vector<HydrostaticFieldSample>& samples, double HydrostaticFieldSample::*field) {
+  double sum = 0;
+  int count = 0;
+  for (const auto& s : samples)
+    if (std::isfinite(s.*field)) { sum += s.*field; ++count; }
+  return count ? sum / count : NAN;
+}
+
+nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+}  // namespace
 
 // Compares Z_sim(T_i − s) with Z_i over the reference points with T_i ≤ T_max whose shifted time
 // T_i − s lies inside the simulated range. Z_sim(T − s) is the simulated curve delayed by s: if
 // the simulation runs ahead by s (Z_sim(T) = Z_ref(T + s)), then Z_sim(T_i − s) = Z_ref(T_i).
-ShiftedError shifted_error(const Curve& sim, const Curve& ref, double T_max, double s) {
-  ShiftedError e;
+CurveError compare_curve(const Curve& sim, const Curve& ref, double T_max, double s) {
+  CurveError e;
   double sum2 = 0, worst = 0;
   for (const auto& [t, z] : ref) {
     if (t > T_max) continue;
@@ -87,18 +96,6 @@ ShiftedError shifted_error(const Curve& sim, const Curve& ref, double T_max, dou
   }
   return e;
 }
-
-double mean_of_finite(const std::vector<HydrostaticFieldSample>& samples, double HydrostaticFieldSample::*field) {
-  double sum = 0;
-  int count = 0;
-  for (const auto& s : samples)
-    if (std::isfinite(s.*field)) { sum += s.*field; ++count; }
-  return count ? sum / count : NAN;
-}
-
-nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
-}  // namespace
 
 FluidFieldView::FluidFieldView(const std::vector<double>& x_, const std::vector<double>& y_,
                                const std::vector<double>& p_, const std::vector<double>& clearance_)
@@ -223,16 +220,10 @@ nlohmann::json summarise_hydrostatic(const std::vector<HydrostaticFieldSample>& 
   };
 }
 
-double shifted_rms(const Curve& sim, const Curve& ref, double T_max, double s, int* points) {
-  const ShiftedError e = shifted_error(sim, ref, T_max, s);
-  if (points) *points = e.points;
-  return e.rms;
-}
-
 FrontFit fit_front(const Curve& sim, const Curve& ref, double T_max) {
   FrontFit out;
-  // ---- no shift: the compare_curve figures ----
-  const ShiftedError e0 = shifted_error(sim, ref, T_max, 0.0);
+  // ---- no shift ----
+  const CurveError e0 = compare_curve(sim, ref, T_max, 0.0);
   out.rms = e0.rms;
   out.max = e0.max;
   out.points = e0.points;
@@ -244,7 +235,7 @@ FrontFit fit_front(const Curve& sim, const Curve& ref, double T_max) {
   // simulated range; the grid search finds the global minimum of that (piecewise smooth) function
   // to within a grid step, and the golden section then assumes it unimodal inside the bracket.
   const auto objective = [&](double s) {
-    const ShiftedError e = shifted_error(sim, ref, T_max, s);
+    const CurveError e = compare_curve(sim, ref, T_max, s);
     return e.points >= kMinShiftPoints ? e.rms : std::numeric_limits<double>::infinity();
   };
   const int steps = static_cast<int>(std::lround((kShiftMax - kShiftMin) / kShiftStep));
@@ -269,7 +260,7 @@ FrontFit fit_front(const Curve& sim, const Curve& ref, double T_max) {
     const double s_golden = 0.5 * (lo + hi);
     const double f_golden = objective(s_golden);
     if (f_golden <= f_best) { s_best = s_golden; f_best = f_golden; }   // never worse than the grid
-    const ShiftedError es = shifted_error(sim, ref, T_max, s_best);
+    const CurveError es = compare_curve(sim, ref, T_max, s_best);
     out.time_shift = s_best;
     out.rms_shifted = es.rms;
     out.points_shifted = es.points;

@@ -118,12 +118,11 @@ class SeriesWriter {
   bool hydrostatic_;
 };
 
-// The probe's face average now (wallbench/pressure_sensor.hpp), tangent from the wall at the point.
+// The probe's face average now (wallbench/pressure_sensor.hpp).
 double sensor_reading(const Simulation& sim, const ProbeSpec& p) {
   const auto& f = sim.fluid();
   const FluidArraysView view{f.x.data(), f.y.data(), f.mass.data(), f.rho.data(), f.p.data(), &sim.fluid_grid()};
-  const auto tangent = sim.scenario().container->closest(p.point).tangent;
-  return face_average(p, tangent, view, sim.physics().kernel.type).value;
+  return face_average(p, p.tangent, view, sim.physics().kernel.type).value;
 }
 
 // The pressure field at rest (docs/metrics.md "Hydrostatic field"): interior profile, wall load,
@@ -196,7 +195,7 @@ json validation(const Scenario& s, const std::vector<SeriesRow>& rows, const std
     const auto& rh = s.residual_height;
     std::vector<std::pair<double, double>> curve;
     for (const auto& r : rows) curve.emplace_back(r.t * std::sqrt(g / rh.column_width), r.residual_height / rh.column_height);
-    const auto e = diagnostics::compare_curve(curve, rh.reference.points, rh.tau_max);
+    const auto e = field_validation::compare_curve(curve, rh.reference.points, rh.tau_max);
     v["residual_height"] = {{"rms_error_H", finite_or_null(e.rms)}, {"max_error_H", finite_or_null(e.max)}, {"points", e.points},
                             {"tau_max", rh.tau_max}, {"reference", rh.reference.source}};
   }

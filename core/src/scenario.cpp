@@ -152,6 +152,7 @@ void read_probes(Scenario& s, JsonReader& top, const std::string& where, const f
     const std::string pw = where + "/probes/" + std::to_string(i);
     SensorSpec spec = read_sensor(probes[i], pw, 2.0 * s.physics.h, s.physics.dx, "P" + std::to_string(i + 1));
     load_sensor_reference(spec, base, pw);
+    spec.tangent = s.container->closest(spec.point).tangent;  // the wall does not move: once
     resolved.push_back(spec.resolved);
     s.probes.push_back(std::move(spec));
   }

@@ -328,13 +328,17 @@ def bar_panels(cases, panels, title, out, name):
     return save(fig, out, name)
 
 
+def summary_figure(*section):
+    """key -> (case -> the number at section/key of its summary row, or None)."""
+    return lambda key: (lambda c: number(get(c.row, *section, key)))
+
+
 def fig_front_fit(cases, out):
     cases = [c for c in cases if get(c.row, "validation", "surge_front")]
     if not cases:
         return None
 
-    def sf(key):
-        return lambda c: number(get(c.row, "validation", "surge_front", key))
+    sf = summary_figure("validation", "surge_front")
 
     def slope(c):
         v = sf("slope_dZdT")(c)
@@ -352,8 +356,7 @@ def fig_hydrostatic(cases, out):
     if not cases:
         return None
 
-    def hf(key):
-        return lambda c: number(get(c.row, "validation", "hydrostatic_field", key))
+    hf = summary_figure("validation", "hydrostatic_field")
 
     return bar_panels(cases, [("interior intercept a/(ρ0 g η) − 1", hf("intercept_rel_error")),
                               ("interior slope −b/(ρ0 g) − 1", hf("slope_rel_error")),

@@ -1,4 +1,4 @@
-// The plugin-conformance harness (issue 3, "The conformance harness"): every wall-treatment plugin
+// The plugin-conformance harness (tests/conformance/README.md): every wall-treatment plugin
 // the host finds — the bundled folder and every folder on WALLBENCH_PLUGIN_PATH — goes through the
 // same checks, one TEST_P per check, instantiated over the discovered plugin names (test name =
 // plugin name), so a new plugin is tested the moment its library exists.
@@ -19,7 +19,7 @@
 //                 uninterrupted run (positions, velocities, densities by particle id, ≤ 1e-12 relative).
 //   7. Rotated    the single-particle side and corner impacts in the box rotated by 30° (start,
 //                 velocity, gravity rotated alike) follow the unrotated trajectory: no plugin may
-//                 assume x/y-aligned walls (issue 3: "no plugin assumes axis-aligned walls").
+//                 assume x/y-aligned walls.
 //
 // Bounds: tests/conformance/bounds.json, per plugin with the measured value, date and command; a
 // plugin without an entry gets "default" (strict physical bounds). See tests/conformance/README.md.

@@ -6,7 +6,6 @@
 #include <utility>
 #include <vector>
 
-#include "wallbench/diagnostics.hpp"
 #include "wallbench/field_validation.hpp"
 
 using namespace wallbench::field_validation;
@@ -309,22 +308,25 @@ TEST(FrontFit, SlopeAtReferenceAbscissaeRemovesTheSamplingDifference) {
   EXPECT_GT(std::abs(f.slope_sim - f.slope_ref), 0.01);
 }
 
-TEST(FrontFit, NoShiftFiguresMatchCompareCurve) {
-  Curve sim;
-  for (int k = 0; k <= 200; ++k) {
-    const double t = 0.015 * k;
-    sim.emplace_back(t, 1.0 + 1.7 * t + 0.3 * std::sin(5 * t));
-  }
-  const Curve ref = reference_on([](double t) { return 1.0 + 1.5 * t; });
-  for (const double t_max : {3.0, 2.5, 10.0}) {
-    const auto f = fit_front(sim, ref, t_max);
-    const auto e = wallbench::diagnostics::compare_curve(sim, ref, t_max);
-    EXPECT_EQ(f.rms, e.rms);
-    EXPECT_EQ(f.max, e.max);
-    EXPECT_EQ(f.points, e.points);
+TEST(FrontFit, CompareCurveOfAnOffsetCurveIsTheOffset) {
+  // The simulated curve is the reference line raised by 0.2 and sampled only on [0, 2]: every
+  // usable point is off by exactly 0.2 (linear interpolation of a line is exact), and only the
+  // reference points with T ≤ min(x_max, 2) are usable.
+  const auto line = [](double t) { return 1.0 + 1.5 * t; };
+  const Curve ref = reference_on(line);
+  const Curve sim = sample_curve([&](double t) { return line(t) + 0.2; }, 0.0, 2.0, 0.01);
+  for (const double x_max : {3.0, 1.0}) {
     int n = 0;
-    EXPECT_EQ(shifted_rms(sim, ref, t_max, 0.0, &n), e.rms);
-    EXPECT_EQ(n, e.points);
+    for (const auto& [t, z] : ref) n += (t <= std::min(x_max, sim.back().first));
+    const auto e = compare_curve(sim, ref, x_max);
+    ASSERT_EQ(e.points, n);
+    EXPECT_NEAR(e.rms, 0.2, 1e-12);
+    EXPECT_NEAR(e.max, 0.2, 1e-12);
+    const auto f = fit_front(sim, ref, x_max);   // the front's unshifted figures are this comparison
+    EXPECT_EQ(f.rms, e.rms);
+    EXPECT_EQ(f.points, e.points);
+    // Shifted by the offset's time equivalent 0.2/1.5 the curves coincide.
+    EXPECT_NEAR(compare_curve(sim, ref, x_max, 0.2 / 1.5).rms, 0.0, 1e-12);
   }
 }
 

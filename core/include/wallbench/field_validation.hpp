@@ -84,7 +84,7 @@ inline constexpr double kShiftMin = -1.0, kShiftMax = 2.0, kShiftStep = 0.005, k
 inline constexpr int kMinShiftPoints = 3;
 
 struct FrontFit {
-  double rms = NAN, max = NAN;   // no shift: identical to diagnostics::compare_curve
+  double rms = NAN, max = NAN;   // no shift: compare_curve(sim, ref, T_max)
   int points = 0;
   double time_shift = NAN;       // s minimising RMS of Z_sim(T_i − s) − Z_i; s > 0: simulation AHEAD
   double rms_shifted = NAN;
@@ -101,9 +101,12 @@ struct FrontFit {
 FrontFit fit_front(const std::vector<std::pair<double, double>>& sim,
                    const std::vector<std::pair<double, double>>& ref, double T_max);
 
-// RMS of Z_sim(T_i − s) − Z_i over reference points with T_i ≤ T_max and T_i − s in the simulated
-// range (linear interpolation); `points` receives how many were used. NaN if none. Exposed for tests.
-double shifted_rms(const std::vector<std::pair<double, double>>& sim,
-                   const std::vector<std::pair<double, double>>& ref, double T_max, double s, int* points = nullptr);
+// RMS and largest |y_sim(x_i − s) − y_i| over the reference points with x_i ≤ x_max whose shifted
+// abscissa x_i − s lies inside the simulated range (`sim` sorted by x, linearly interpolated);
+// NaN if no point is usable. The surge front (with its best-fit shift) and the residual height
+// (s = 0) are both scored by it.
+struct CurveError { double rms = NAN, max = NAN; int points = 0; };
+CurveError compare_curve(const std::vector<std::pair<double, double>>& sim,
+                         const std::vector<std::pair<double, double>>& ref, double x_max, double s = 0.0);
 
 }  // namespace wallbench::field_validation

@@ -1,5 +1,5 @@
 #pragma once
-// Output files of `wallbench run` (DESIGN.md "Outputs of run").
+// Output files of `wallbench run` (README.md "Outputs", docs/metrics.md).
 #include <filesystem>
 #include <fstream>
 #include <string>

@@ -55,6 +55,8 @@ struct SensorSpec {
   double sample_rate_hz = 0.0;      // 0 = pass the values through at the rate they are given
   SensorReference reference;
   nlohmann::json resolved;          // the probe object with every default filled in (for run.json)
+  geometry::Point2 tangent{1.0, 0.0};  // unit wall tangent at the point: the face's direction (set by
+                                       // the scenario from its container)
 };
 
 // Reads one probe/sensor object strictly (unknown keys: InputError(where/key, what, fix)).

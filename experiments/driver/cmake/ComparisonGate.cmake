@@ -1,4 +1,4 @@
-# The CI comparison gate (DESIGN.md job 3, issue 4), added by tests/CMakeLists.txt:
+# The CI comparison gate (docs/compare.md "Baselines: the CI gate"), added by tests/CMakeLists.txt:
 #     include(${PROJECT_SOURCE_DIR}/experiments/driver/cmake/ComparisonGate.cmake)
 #     wallbench_add_comparison_gate(WEAKENED_PLUGIN_TARGET <a MODULE target named like a bundled plugin>
 #                                   WEAKENED_PLUGIN_NAME <that plugin's name>

@@ -1,4 +1,4 @@
-// Tables of `wallbench compare`. The metric definitions are the contract in DESIGN.md "Metrics";
+// Tables of `wallbench compare`. The metric definitions are the contract in docs/metrics.md;
 // docs/metrics.md explains them at length, the legend here in one line each.
 #include "wallbench/driver/report.hpp"
 
@@ -372,7 +372,7 @@ std::string write_comparison_tables(const std::filesystem::path& dir, const Comp
     all.push_back(case_row(r));
     if (r.finished()) rows.push_back(all.back());
   }
-  // comparison.json: the list of summaries (DESIGN.md), each with the driver's status; cases stopped
+  // comparison.json: the list of summaries (docs/compare.md), each with the driver's status; cases stopped
   // by Ctrl-C appear with status "interrupted" so the file says what is missing.
   {
     std::ofstream out(dir / "comparison.json");
