@@ -12,6 +12,21 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 
+# The instruction set the core, the plugins and the tests are compiled for. "native" (the default)
+# is the build host's: the pair loops run four double lanes per AVX2 instruction with FMA, 3.6×
+# the generic x86-64 build's throughput on the dam break (docs/performance.md). For a cluster,
+# build on (or for) the oldest node: -DWALLBENCH_ARCH=x86-64-v3; "" keeps the compiler's default.
+set(WALLBENCH_ARCH "native" CACHE STRING "-march= value for all targets (\"\" for the compiler's default)")
+if(WALLBENCH_ARCH)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag("-march=${WALLBENCH_ARCH}" WALLBENCH_ARCH_SUPPORTED)
+  if(WALLBENCH_ARCH_SUPPORTED)
+    add_compile_options(-march=${WALLBENCH_ARCH})
+  else()
+    message(WARNING "-march=${WALLBENCH_ARCH} is not supported by ${CMAKE_CXX_COMPILER}; building for the compiler's default target")
+  endif()
+endif()
+
 option(WALLBENCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(WALLBENCH_BUILD_TESTS "Build the GoogleTest suites" ON)
 if(WALLBENCH_SANITIZE)

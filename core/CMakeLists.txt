@@ -11,7 +11,9 @@ set_property(SOURCE src/run_case.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   WALLBENCH_GIT_SHA="${WALLBENCH_GIT_SHA}"
   WALLBENCH_VERSION="${PROJECT_VERSION}"
   WALLBENCH_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}")
-target_compile_options(wallbench_core PRIVATE -Wall -Wextra)
+# -fno-math-errno: std::sqrt in the pair loops becomes one instruction (no errno branch), so they
+# vectorise; nothing here reads errno.
+target_compile_options(wallbench_core PRIVATE -Wall -Wextra -Wno-psabi -fno-math-errno)
 set_target_properties(wallbench_core PROPERTIES EXPORT_NAME core)
 install(TARGETS wallbench_core EXPORT wallbenchTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 

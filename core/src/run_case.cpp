@@ -61,7 +61,14 @@ std::string file_hash(const fs::path& p) {  // FNV-1a 64: identifies the exact p
   return s.str();
 }
 
+// This process's own peak resident set (VmHWM). getrusage's ru_maxrss is not it on Linux: the
+// value survives execve, so a run started by a large parent (a Python driver, a 200 MB `compare`)
+// reported the parent's peak. ru_maxrss is the fallback where /proc is absent.
 double peak_memory_mb() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line))
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;  // "VmHWM:   1234 kB"
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
   return u.ru_maxrss / 1024.0;

@@ -22,18 +22,104 @@ void permute(std::vector<T>& v, const std::vector<std::uint32_t>& order, std::ve
   for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = v[order[k]];
   v.swap(scratch);
 }
+
+// The two half-kicks of the leapfrog (simulation.hpp), as loops over plain restrict pointers with
+// the equation of state's exponent fixed at compile time for γ = 7, so that they vectorise. Each
+// also books the dissipation D and wall work W of its half-kick (docs/core.md, "The energy ledger").
+struct KickArrays {
+  double *__restrict x, *__restrict y, *__restrict vx, *__restrict vy, *__restrict rho, *__restrict p, *__restrict c;
+  const double *__restrict mass;
+  const double *__restrict ax, *__restrict ay, *__restrict vax, *__restrict vay, *__restrict drho, *__restrict ddiff;
+  const double *__restrict wax, *__restrict way, *__restrict wdrho;
+  double *__restrict vhx, *__restrict vhy, *__restrict rho_half;
+  KickArrays(FluidParticles& f, const Rates& r, double* hx, double* hy, double* rh)
+      : x(f.x.data()), y(f.y.data()), vx(f.vx.data()), vy(f.vy.data()), rho(f.rho.data()), p(f.p.data()), c(f.c.data()),
+        mass(f.mass.data()), ax(r.ax.data()), ay(r.ay.data()), vax(r.vax.data()), vay(r.vay.data()), drho(r.drho.data()),
+        ddiff(r.ddiff.data()), wax(r.wall.ax.data()), way(r.wall.ay.data()), wdrho(r.wall.drho.data()), vhx(hx), vhy(hy),
+        rho_half(rh) {}
+};
+struct KickResult { double dissipated = 0, wall_work = 0; bool bad = false; };
+
+template <bool kSeven>
+double tait_pressure(const TaitEOS::Folded& law, double rho) {
+  const double r = rho * law.inv_rho0;
+  if constexpr (kSeven) { const double r2 = r * r, r3 = r2 * r; return law.B * (r3 * r3 * r - 1.0); }
+  return law.B * (std::pow(r, law.gamma) - 1.0);
+}
+template <bool kSeven>
+double tait_sound_speed(const TaitEOS::Folded& law, double rho) {
+  const double r = rho * law.inv_rho0;
+  if constexpr (kSeven) return law.c0 * r * r * r;
+  return law.c0 * std::pow(r, 0.5 * (law.gamma - 1.0));
+}
+
+// Kick with the rates at t_n, drift, and predict v*, ρ* at t_{n+1} (p, c from ρ*).
+template <bool kSeven>
+KickResult first_kick(const KickArrays& a, double gx, double gy, double dt, const TaitEOS::Folded& law, std::size_t n) {
+  const double half = 0.5 * dt;
+  double dD = 0, dW = 0;
+#pragma omp parallel for simd reduction(+ : dD, dW) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double m = a.mass[i];
+    const double ax = a.ax[i] + a.vax[i] + a.wax[i] + gx, ay = a.ay[i] + a.vay[i] + a.way[i] + gy;
+    const double drho = a.drho[i] + a.ddiff[i] + a.wdrho[i];
+    const double vhx = a.vx[i] + half * ax, vhy = a.vy[i] + half * ay;
+    const double mvx = 0.5 * (a.vx[i] + vhx), mvy = 0.5 * (a.vy[i] + vhy);
+    const double rh = a.rho[i] + half * drho;
+    const double rbar = 0.5 * (a.rho[i] + rh), de = tait_pressure<kSeven>(law, rbar) / (rbar * rbar);
+    dD -= m * (a.vax[i] * mvx + a.vay[i] * mvy) * half + m * de * a.ddiff[i] * half;
+    dW += m * (a.wax[i] * mvx + a.way[i] * mvy) * half + m * de * a.wdrho[i] * half;
+    a.vhx[i] = vhx; a.vhy[i] = vhy; a.rho_half[i] = rh;
+    a.x[i] += dt * vhx;
+    a.y[i] += dt * vhy;
+    a.vx[i] = vhx + half * ax;   // predicted v*(t_{n+1})
+    a.vy[i] = vhy + half * ay;
+    const double rho_pred = rh + half * drho;  // predicted ρ*(t_{n+1})
+    a.rho[i] = rho_pred;
+    a.p[i] = tait_pressure<kSeven>(law, rho_pred);
+    a.c[i] = tait_sound_speed<kSeven>(law, rho_pred);
+  }
+  return {dD, dW, false};
+}
+
+// Kick with the rates at t_{n+1}; flags a non-finite or non-positive state.
+template <bool kSeven>
+KickResult second_kick(const KickArrays& a, double gx, double gy, double dt, const TaitEOS::Folded& law, std::size_t n) {
+  const double half = 0.5 * dt;
+  double dD = 0, dW = 0;
+  double bad = 0;  // a count (as a double: one lane type, so the loop vectorises)
+#pragma omp parallel for simd reduction(+ : dD, dW, bad) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double m = a.mass[i];
+    const double ax = a.ax[i] + a.vax[i] + a.wax[i] + gx, ay = a.ay[i] + a.vay[i] + a.way[i] + gy;
+    const double drho = a.drho[i] + a.ddiff[i] + a.wdrho[i];
+    const double vx = a.vhx[i] + half * ax, vy = a.vhy[i] + half * ay;
+    const double mvx = 0.5 * (a.vhx[i] + vx), mvy = 0.5 * (a.vhy[i] + vy);
+    const double rho = a.rho_half[i] + half * drho;
+    const double rbar = 0.5 * (a.rho_half[i] + rho), de = tait_pressure<kSeven>(law, rbar) / (rbar * rbar);
+    dD -= m * (a.vax[i] * mvx + a.vay[i] * mvy) * half + m * de * a.ddiff[i] * half;
+    dW += m * (a.wax[i] * mvx + a.way[i] * mvy) * half + m * de * a.wdrho[i] * half;
+    a.vx[i] = vx; a.vy[i] = vy; a.rho[i] = rho;
+    a.p[i] = tait_pressure<kSeven>(law, rho);
+    a.c[i] = tait_sound_speed<kSeven>(law, rho);
+    // x − x is 0 for a finite x and NaN otherwise: one test for every field, no branch.
+    const double all = vx + vy + rho + a.x[i] + a.y[i];
+    bad += ((all - all) != 0.0 || rho <= 0.0) ? 1.0 : 0.0;
+  }
+  return {dD, dW, bad != 0.0};
+}
 }  // namespace
 
 Simulation::Simulation(const Scenario& scenario, std::shared_ptr<BoundaryTreatment> boundary)
-    : scenario_(scenario), boundary_(std::move(boundary)), rates_now_(std::make_unique<Rates>()),
-      rates_prev_(std::make_unique<Rates>()) {
+    : scenario_(scenario), boundary_(std::move(boundary)), rates_(std::make_unique<Rates>()),
+      cell_ordered_(std::make_unique<detail::CellOrdered>()) {
   stages_ = boundary_->stages();
 }
 
 Simulation::~Simulation() = default;
 
-const std::vector<int>& Simulation::neighbour_counts() const { return rates_prev_->neighbours; }
-const std::vector<double>& Simulation::density_diffusion() const { return rates_prev_->ddiff; }
+const std::vector<int>& Simulation::neighbour_counts() const { return rates_->neighbours; }
+const std::vector<double>& Simulation::density_diffusion() const { return rates_->ddiff; }
 
 void Simulation::place_fluid() {
   const auto& ph = scenario_.physics;
@@ -107,8 +193,7 @@ void Simulation::initialise() {
   lowest_ = scenario_.container->lowest_height({ph.gx, ph.gy});
   SetupContext setup{*scenario_.container, ph, fluid_};
   boundary_->setup(setup, wall_);
-  rates_now_->resize(n);
-  rates_prev_->resize(n);
+  rates_->resize(n);
   vhx_.assign(n, 0.0); vhy_.assign(n, 0.0); rho_half_.assign(n, 0.0);
   clearance_.assign(n, 0.0);
   ref_x_ = fluid_.x; ref_y_ = fluid_.y;
@@ -126,7 +211,6 @@ void Simulation::release() {
   time_ = 0.0;
   steps_ = 0;
   evaluate_rates(0.0);
-  std::swap(rates_now_, rates_prev_);
   penetration_ = PenetrationCount{};
   std::fill(escaped_.begin(), escaped_.end(), 0);
   std::fill(crossed_.begin(), crossed_.end(), 0);
@@ -273,19 +357,19 @@ void Simulation::hold_at_gates_and_damp(double dt) {
 
 void Simulation::sort_by_cell() {
   const std::size_t n = fluid_.size();
-  fluid_grid_.build(fluid_.x.data(), fluid_.y.data(), n, scenario_.physics.kernel.support());
+  fluid_grid_.build(fluid_.x.data(), fluid_.y.data(), n, fluid_cell_size());
   const auto order = fluid_grid_.order();  // copy: the grid is rebuilt below
   std::vector<double> sd;
   std::vector<std::int64_t> si;
   std::vector<int> sn;
   std::vector<char> sc;
   for (auto* v : {&fluid_.x, &fluid_.y, &fluid_.vx, &fluid_.vy, &fluid_.rho, &fluid_.p, &fluid_.c, &fluid_.mass,
-                  &clearance_, &ref_x_, &ref_y_, &rates_prev_->ax, &rates_prev_->ay, &rates_prev_->vax, &rates_prev_->vay,
-                  &rates_prev_->drho, &rates_prev_->ddiff, &rates_prev_->mu_max, &rates_prev_->wall.ax,
-                  &rates_prev_->wall.ay, &rates_prev_->wall.drho})
+                  &clearance_, &ref_x_, &ref_y_, &rates_->ax, &rates_->ay, &rates_->vax, &rates_->vay,
+                  &rates_->drho, &rates_->ddiff, &rates_->mu_max, &rates_->wall.ax,
+                  &rates_->wall.ay, &rates_->wall.drho})
     permute(*v, order, sd);
   permute(fluid_.id, order, si);
-  permute(rates_prev_->neighbours, order, sn);
+  permute(rates_->neighbours, order, sn);
   permute(outside_, order, sc);
 }
 
@@ -296,7 +380,7 @@ void Simulation::evaluate_rates(double time_of_state) {
   if (stages_ & kStageWallParticles) boundary_->refresh_wall_particles(ctx, fluid_, wall_);
   double t1 = omp_get_wtime();
   profile_.boundary += t1 - t0;
-  fluid_grid_.build(fluid_.x.data(), fluid_.y.data(), fluid_.size(), ph.kernel.support());
+  fluid_grid_.build(fluid_.x.data(), fluid_.y.data(), fluid_.size(), fluid_cell_size());
   const bool wall_sums = wall_.joins_sums && wall_.size() > 0;
   if (wall_sums && (wall_.positions_change || !wall_grid_built_)) {
     wall_grid_.build(wall_.x.data(), wall_.y.data(), wall_.size(), ph.kernel.support());
@@ -309,10 +393,11 @@ void Simulation::evaluate_rates(double time_of_state) {
   const NeighbourGrid* sums_grid = gated ? &settle_grid_ : wall_sums ? &wall_grid_ : nullptr;
   double t2 = omp_get_wtime();
   profile_.neighbours += t2 - t1;
+  detail::gather_cell_ordered(ph, fluid_, fluid_grid_, *cell_ordered_);
   ph.kernel.visit([&](const auto& kernel) {
-    detail::compute_rates(kernel, ph, fluid_, fluid_grid_, sums, sums_grid, *rates_now_);
+    detail::compute_rates(kernel, ph, fluid_, fluid_grid_, *cell_ordered_, sums, sums_grid, *rates_);
     if (wall_sums && wall_.wants_density_rate) {
-      detail::compute_wall_density_rate(kernel, fluid_, fluid_grid_, *sums);
+      detail::compute_wall_density_rate(kernel, *cell_ordered_, fluid_grid_, *sums);
       if (gated) std::copy_n(settle_wall_.drho.begin(), wall_.size(), wall_.drho.begin());
     }
   });
@@ -320,14 +405,14 @@ void Simulation::evaluate_rates(double time_of_state) {
   profile_.rates += t3 - t2;
   if (stages_ & kStageWallTerms) {
     ctx.fluid_grid = &fluid_grid_;
-    boundary_->add_wall_terms(ctx, fluid_, wall_, rates_now_->wall);
+    boundary_->add_wall_terms(ctx, fluid_, wall_, rates_->wall);
   }
   profile_.boundary += omp_get_wtime() - t3;
 }
 
 double Simulation::choose_time_step() const {
   const auto& ph = scenario_.physics;
-  const auto& r = *rates_prev_;
+  const auto& r = *rates_;
   const std::size_t n = fluid_.size();
   double vmax2 = 0, cmax = ph.eos.c0, a2max = 0, mumax = 0;
 #pragma omp parallel for reduction(max : vmax2, cmax, a2max, mumax) schedule(static)
@@ -361,66 +446,27 @@ bool Simulation::advance() {
     profile_.neighbours += omp_get_wtime() - t0;
   }
   dt_ = choose_time_step();
-  const double dt = dt_, half = 0.5 * dt;
+  const double dt = dt_;
   const std::size_t n = fluid_.size();
+  const TaitEOS::Folded law = eos.folded();
   double t0 = omp_get_wtime();
 
   // Kick (½dt with the rates at t_n), drift, predict v and ρ at t_{n+1}; book D and W of the kick.
-  {
-    const Rates& r = *rates_prev_;
-    double dD = 0, dW = 0;
-#pragma omp parallel for reduction(+ : dD, dW) schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      const double m = fluid_.mass[i];
-      const double ax = r.ax[i] + r.vax[i] + r.wall.ax[i] + ph.gx, ay = r.ay[i] + r.vay[i] + r.wall.ay[i] + ph.gy;
-      const double drho = r.drho[i] + r.ddiff[i] + r.wall.drho[i];
-      const double vhx = fluid_.vx[i] + half * ax, vhy = fluid_.vy[i] + half * ay;
-      const double mvx = 0.5 * (fluid_.vx[i] + vhx), mvy = 0.5 * (fluid_.vy[i] + vhy);
-      const double rh = fluid_.rho[i] + half * drho;
-      const double rbar = 0.5 * (fluid_.rho[i] + rh), de = eos.pressure(rbar) / (rbar * rbar);
-      dD -= m * (r.vax[i] * mvx + r.vay[i] * mvy) * half + m * de * r.ddiff[i] * half;
-      dW += m * (r.wall.ax[i] * mvx + r.wall.ay[i] * mvy) * half + m * de * r.wall.drho[i] * half;
-      vhx_[i] = vhx; vhy_[i] = vhy; rho_half_[i] = rh;
-      fluid_.x[i] += dt * vhx;
-      fluid_.y[i] += dt * vhy;
-      fluid_.vx[i] = vhx + half * ax;   // predicted v*(t_{n+1})
-      fluid_.vy[i] = vhy + half * ay;
-      fluid_.rho[i] = rh + half * drho;  // predicted ρ*(t_{n+1})
-      fluid_.p[i] = eos.pressure(fluid_.rho[i]);
-      fluid_.c[i] = eos.sound_speed(fluid_.rho[i]);
-    }
-    ledger_.dissipated += dD;
-    ledger_.wall_work_force += dW;
-  }
+  KickArrays first{fluid_, *rates_, vhx_.data(), vhy_.data(), rho_half_.data()};
+  const KickResult k1 = law.seven ? first_kick<true>(first, ph.gx, ph.gy, dt, law, n) : first_kick<false>(first, ph.gx, ph.gy, dt, law, n);
+  ledger_.dissipated += k1.dissipated;
+  ledger_.wall_work_force += k1.wall_work;
   profile_.integrate += omp_get_wtime() - t0;
 
   evaluate_rates(time_ + dt);
 
   // Kick (½dt with the rates at t_{n+1}).
   t0 = omp_get_wtime();
-  bool bad = false;
-  {
-    const Rates& r = *rates_now_;
-    double dD = 0, dW = 0;
-#pragma omp parallel for reduction(+ : dD, dW) reduction(|| : bad) schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      const double m = fluid_.mass[i];
-      const double ax = r.ax[i] + r.vax[i] + r.wall.ax[i] + ph.gx, ay = r.ay[i] + r.vay[i] + r.wall.ay[i] + ph.gy;
-      const double drho = r.drho[i] + r.ddiff[i] + r.wall.drho[i];
-      const double vx = vhx_[i] + half * ax, vy = vhy_[i] + half * ay;
-      const double mvx = 0.5 * (vhx_[i] + vx), mvy = 0.5 * (vhy_[i] + vy);
-      const double rho = rho_half_[i] + half * drho;
-      const double rbar = 0.5 * (rho_half_[i] + rho), de = eos.pressure(rbar) / (rbar * rbar);
-      dD -= m * (r.vax[i] * mvx + r.vay[i] * mvy) * half + m * de * r.ddiff[i] * half;
-      dW += m * (r.wall.ax[i] * mvx + r.wall.ay[i] * mvy) * half + m * de * r.wall.drho[i] * half;
-      fluid_.vx[i] = vx; fluid_.vy[i] = vy; fluid_.rho[i] = rho;
-      fluid_.p[i] = eos.pressure(rho);
-      fluid_.c[i] = eos.sound_speed(rho);
-      bad = bad || !std::isfinite(vx + vy + rho + fluid_.x[i] + fluid_.y[i]) || rho <= 0.0;
-    }
-    ledger_.dissipated += dD;
-    ledger_.wall_work_force += dW;
-  }
+  KickArrays second{fluid_, *rates_, vhx_.data(), vhy_.data(), rho_half_.data()};
+  const KickResult k2 = law.seven ? second_kick<true>(second, ph.gx, ph.gy, dt, law, n) : second_kick<false>(second, ph.gx, ph.gy, dt, law, n);
+  ledger_.dissipated += k2.dissipated;
+  ledger_.wall_work_force += k2.wall_work;
+  const bool bad = k2.bad;
   profile_.integrate += omp_get_wtime() - t0;
 
   t0 = omp_get_wtime();
@@ -469,7 +515,6 @@ bool Simulation::advance() {
   if (stages_ & kStageConstraint) check_penetration(false, false);  // what is left after the correction
   count_outside();
   profile_.diagnostics += omp_get_wtime() - t0;
-  std::swap(rates_now_, rates_prev_);
   return !bad;
 }
 
@@ -552,7 +597,7 @@ void Simulation::count_outside() {
 
 void Simulation::wall_force(double& fx, double& fy) const {
   fx = fy = 0.0;
-  const auto& w = rates_prev_->wall;
+  const auto& w = rates_->wall;
   for (std::size_t i = 0; i < fluid_.size(); ++i) {
     fx += fluid_.mass[i] * w.ax[i];
     fy += fluid_.mass[i] * w.ay[i];
@@ -595,7 +640,7 @@ nlohmann::json Simulation::checkpoint() const {
   j["wall"] = {{"x", wall_.x}, {"y", wall_.y}, {"vx", wall_.vx}, {"vy", wall_.vy}, {"rho", wall_.rho}, {"p", wall_.p},
                {"c", wall_.c}, {"mass", wall_.mass}, {"nx", wall_.nx}, {"ny", wall_.ny}, {"drho", wall_.drho},
                {"layer", wall_.layer}, {"source", wall_.source}};
-  j["rates"] = pack_rates(*rates_prev_);
+  j["rates"] = pack_rates(*rates_);
   j["clearance"] = clearance_;
   j["clearance_ref_x"] = ref_x_;
   j["clearance_ref_y"] = ref_y_;
@@ -633,8 +678,8 @@ void Simulation::restore(const nlohmann::json& j) {
   w.at("nx").get_to(wall_.nx); w.at("ny").get_to(wall_.ny); w.at("drho").get_to(wall_.drho);
   w.at("layer").get_to(wall_.layer); w.at("source").get_to(wall_.source);
   wall_grid_built_ = false;
-  rates_prev_->resize(n); rates_now_->resize(n);
-  unpack_rates(j.at("rates"), *rates_prev_);
+  rates_->resize(n);
+  unpack_rates(j.at("rates"), *rates_);
   j.at("clearance").get_to(clearance_);
   j.at("clearance_ref_x").get_to(ref_x_);
   j.at("clearance_ref_y").get_to(ref_y_);

@@ -8,18 +8,49 @@
 //   δ-SPH (Molteni & Colagrossi 2009, eq. 9): dρ_i/dt += δ h c0 Σ_j 2(ρ_j − ρ_i) (x_ji·∇_iW_ij)/(r²+ϕ²) V_j;
 //   variant Fourtakas et al. (2019): ρ_j − ρ_i → (ρ_j − ρ_i) − (ρ_j^H − ρ_i^H), ρ^H hydrostatic
 //
-// Each particle gathers over its neighbours (no scatter), so OpenMP needs no atomics, and since
-// every pair term is computed with symmetric expressions, F_ji = −F_ij bitwise: total momentum
-// is conserved to the round-off of the final sums.
+// Each pair is evaluated once (the forward half of the cell stencil, neighbour_grid.hpp) and added
+// to both particles with the pair term's sign: F_ji = −F_ij exactly for equal masses. The pair loop
+// runs over the fluid gathered in cell order, four candidates at a time (lanes.hpp). OpenMP splits
+// the grid into bands of rows, as many rows as the search reaches: a band's pairs touch only itself
+// and the next band, so the even bands run in parallel, then the odd ones, with no atomics, and the
+// order in which a particle's terms are added does not depend on the thread count
+// (docs/performance.md).
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <vector>
 
+#include "wallbench/lanes.hpp"
 #include "wallbench/neighbour_grid.hpp"
 #include "wallbench/particles.hpp"
 #include "wallbench/physics.hpp"
 
 namespace wallbench::detail {
+
+// The pair loops' inputs gathered in the neighbour grid's cell order once per evaluation. The
+// candidates of one row of cells are then one contiguous run of these arrays: the inner loop reads
+// unit-stride memory with no index per candidate and no branch, and the compiler vectorises it
+// (docs/performance.md). The fluid's own arrays are re-sorted only every `time.sort_every` steps.
+struct CellOrdered {
+  std::vector<double> x, y, vx, vy, rho, p_over_rho2, c, mass, rho_hydro;
+  // The fluid–fluid sums, accumulated in cell order (zeroed by gather_cell_ordered).
+  std::vector<double> sum_ax, sum_ay, sum_vax, sum_vay, sum_drho, sum_ddiff, sum_mu_max, sum_count;
+  // n particles plus lanes::kWidth − 1 of padding, so a run's last group of four lanes can be
+  // loaded whole (its lanes past the run are masked). Padding: finite, massless, ρ = 1.
+  // ρ^H is held only when the hydrostatic δ-SPH variant needs it (memory: docs/performance.md).
+  void resize(std::size_t n, bool hydro) {
+    const std::size_t pad = lanes::kWidth - 1;
+    rho_hydro.resize(hydro ? n + pad : 0);
+    if (hydro) std::fill(rho_hydro.begin() + static_cast<std::ptrdiff_t>(n), rho_hydro.end(), 0.0);
+    for (auto* v : {&x, &y, &vx, &vy, &p_over_rho2, &c, &mass}) {
+      v->resize(n + pad);
+      std::fill(v->begin() + static_cast<std::ptrdiff_t>(n), v->end(), 0.0);
+    }
+    rho.resize(n + pad);
+    std::fill(rho.begin() + static_cast<std::ptrdiff_t>(n), rho.end(), 1.0);
+    for (auto* v : {&sum_ax, &sum_ay, &sum_vax, &sum_vay, &sum_drho, &sum_ddiff, &sum_mu_max, &sum_count}) v->resize(n);
+  }
+};
 
 struct Rates {
   std::vector<double> ax, ay;     // pressure part of fluid–fluid acceleration
@@ -28,80 +59,161 @@ struct Rates {
   std::vector<double> ddiff;      // δ-SPH density diffusion
   std::vector<int> neighbours;    // fluid neighbours within the support (free-surface / spray tests)
   std::vector<double> mu_max;     // max_j |h v_ij·x_ij/(r²+ϕ²)| (viscous time-step criterion)
-  std::vector<double> p_over_rho2; // P/ρ² per fluid particle, computed once per evaluation
-  std::vector<double> rho_hydro;  // hydrostatic density at the particle's depth (Fourtakas δ-SPH), else 0
   WallTerms wall;                 // everything the wall adds (core-summed wall particles + plugin terms)
   void resize(std::size_t n) {
-    for (auto* v : {&ax, &ay, &vax, &vay, &drho, &ddiff, &mu_max, &p_over_rho2, &rho_hydro}) v->assign(n, 0.0);
+    for (auto* v : {&ax, &ay, &vax, &vay, &drho, &ddiff, &mu_max}) v->assign(n, 0.0);
     neighbours.assign(n, 0);
     wall.resize_and_zero(n);
   }
 };
 
-template <class K>
-void compute_rates(const K& kernel, const Physics& ph, const FluidParticles& f, const NeighbourGrid& fgrid,
-                   const WallParticles* wall, const NeighbourGrid* wgrid, Rates& out) {
+// Gathers the fluid into cell order (the order of `fgrid`, built on the current positions).
+inline void gather_cell_ordered(const Physics& ph, const FluidParticles& f, const NeighbourGrid& fgrid, CellOrdered& s) {
+  const std::size_t n = f.size();
+  const double gmag = ph.gravity_magnitude();
+  const bool hydro = ph.delta_sph > 0.0 && ph.delta_hydrostatic && gmag > 0.0;
+  s.resize(n, hydro);
+  const std::uint32_t* order = fgrid.order().data();
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t i = order[k];
+    s.x[k] = f.x[i]; s.y[k] = f.y[i]; s.vx[k] = f.vx[i]; s.vy[k] = f.vy[i];
+    s.rho[k] = f.rho[i]; s.c[k] = f.c[i]; s.mass[k] = f.mass[i];
+    s.sum_ax[k] = s.sum_ay[k] = s.sum_vax[k] = s.sum_vay[k] = s.sum_drho[k] = s.sum_ddiff[k] = 0.0;
+    s.sum_mu_max[k] = s.sum_count[k] = 0.0;
+    s.p_over_rho2[k] = f.p[i] / (f.rho[i] * f.rho[i]);
+    // Fourtakas et al. (2019), eq. 11: ρ^H from the depth below the reference free surface (Tait).
+    if (hydro) s.rho_hydro[k] = ph.eos.density(ph.eos.rho0 * gmag * std::max(0.0, ph.delta_reference_height + (ph.gx * f.x[i] + ph.gy * f.y[i]) / gmag));
+  }
+}
+
+// The pair terms of particle k (cell order) with one forward run [begin, end) of candidates, four
+// at a time, added to k's running sums `own` and to the candidates' sums in `s`. Branch-free: a
+// candidate beyond the support gets W′ = 0 from the kernel and is masked out of the viscous
+// criterion; lanes past `end` (the arrays are padded) are masked to zero and, in the last group,
+// not written back.
+struct PairSums { lanes::D ax{}, ay{}, vax{}, vay{}, drho{}, ddiff{}, mu_max{}, count{}; };
+struct PairConstants { double h, eta2, r2max, alpha, beta, delta2; };  // delta2 = 2 δ h c0
+
+template <class K, bool kDelta, bool kHydro>
+inline void forward_run(const K& kernel, CellOrdered& s, std::uint32_t k, std::uint32_t begin, std::uint32_t end,
+                        const PairConstants& pc, PairSums& own) {
+  using lanes::D;
+  using lanes::load;
+  const double* __restrict x = s.x.data();
+  const double* __restrict y = s.y.data();
+  const double* __restrict vx = s.vx.data();
+  const double* __restrict vy = s.vy.data();
+  const double* __restrict rho = s.rho.data();
+  const double* __restrict pr2 = s.p_over_rho2.data();
+  const double* __restrict c = s.c.data();
+  const double* __restrict m = s.mass.data();
+  const double* __restrict rho_h = s.rho_hydro.data();
+  double* const sums[8] = {s.sum_ax.data(), s.sum_ay.data(), s.sum_vax.data(), s.sum_vay.data(),
+                           s.sum_drho.data(), s.sum_ddiff.data(), s.sum_mu_max.data(), s.sum_count.data()};
+  const double xi = x[k], yi = y[k], vxi = vx[k], vyi = vy[k], rhoi = rho[k], ci = c[k], pi_rho2 = pr2[k], mi = m[k];
+  const double rhoh_i = kHydro ? rho_h[k] : 0.0, vol_i = mi / rhoi;
+  const D lane = {0.0, 1.0, 2.0, 3.0}, zero = {};
+  for (std::uint32_t j = begin; j < end; j += lanes::kWidth) {
+    const D dx = xi - load(x + j), dy = yi - load(y + j);
+    const D r2 = dx * dx + dy * dy;
+    const lanes::M valid = (lane + static_cast<double>(j)) < static_cast<double>(end);
+    const lanes::M inside = valid & (r2 < pc.r2max);
+    const D fr = lanes::select(valid, kernel.dw_dr_over_r_any(lanes::sqrt(r2)), zero);  // ∇_iW_ij = x_ij W′/r
+    const D gx = dx * fr, gy = dy * fr;
+    const D dvx = vxi - load(vx + j), dvy = vyi - load(vy + j);
+    const D mj = load(m + j), rhoj = load(rho + j);
+    const D dvg = dvx * gx + dvy * gy;               // v_ij·∇_iW_ij = v_ji·∇_jW_ji
+    const D pterm = pi_rho2 + load(pr2 + j);
+    // Π_ij acts only between approaching particles (v_ij·x_ij < 0) inside the support.
+    const D vdotx = lanes::select(inside, lanes::min(dvx * dx + dvy * dy, 0.0), zero);
+    const D mu = pc.h * vdotx / (r2 + pc.eta2);
+    const D pi_ij = (-pc.alpha * 0.5 * (ci + load(c + j)) * mu + pc.beta * mu * mu) / (0.5 * (rhoi + rhoj));
+    const D px = pterm * gx, py = pterm * gy, qx = pi_ij * gx, qy = pi_ij * gy;
+    const D mu_abs = -mu;
+    const D count = lanes::select(inside & (r2 > 0.0), 1.0, 0.0);
+    D diff_i = zero, diff_j = zero;
+    if constexpr (kDelta) {
+      // Molteni & Colagrossi (2009) eq. 9 (Fourtakas et al. 2019 with kHydro): antisymmetric jump,
+      // x_ji·∇_iW_ij ≤ 0 the same for both particles, each weighted by the other's volume.
+      const D jump = kHydro ? (rhoj - rhoi) - (load(rho_h + j) - rhoh_i) : rhoj - rhoi;
+      const D common = pc.delta2 * jump * (-(dx * gx + dy * gy)) / (r2 + pc.eta2);
+      diff_i = common * (mj / rhoj);
+      diff_j = -common * vol_i;
+    }
+    own.drho += mj * dvg;
+    own.ax -= mj * px; own.ay -= mj * py;
+    own.vax -= mj * qx; own.vay -= mj * qy;
+    own.ddiff += diff_i;
+    own.mu_max = lanes::max(own.mu_max, mu_abs);
+    own.count += count;
+    const D to_j[8] = {mi * px, mi * py, mi * qx, mi * qy, mi * dvg, diff_j, mu_abs, count};
+    if (j + lanes::kWidth <= end) {
+      for (int q = 0; q < 6; ++q) {
+        D v = load(sums[q] + j);
+        v += to_j[q];
+        std::memcpy(sums[q] + j, &v, sizeof v);
+      }
+      D v = lanes::max(load(sums[6] + j), to_j[6]);
+      std::memcpy(sums[6] + j, &v, sizeof v);
+      v = load(sums[7] + j) + to_j[7];
+      std::memcpy(sums[7] + j, &v, sizeof v);
+    } else {
+      // The run's last group: only its valid lanes belong to this band's window.
+      for (std::uint32_t l = 0; l < end - j; ++l) {
+        for (int q = 0; q < 6; ++q) sums[q][j + l] += to_j[q][l];
+        sums[6][j + l] = std::max(sums[6][j + l], to_j[6][l]);
+        sums[7][j + l] += to_j[7][l];
+      }
+    }
+  }
+}
+
+template <class K, bool kDelta, bool kHydro>
+void compute_rates_impl(const K& kernel, const Physics& ph, const FluidParticles& f, const NeighbourGrid& fgrid,
+                        CellOrdered& s, const WallParticles* wall, const NeighbourGrid* wgrid, Rates& out) {
   const std::size_t n = f.size();
   const double h = ph.h, eta2 = (ph.eta_factor * h) * (ph.eta_factor * h);
   const double alpha = ph.alpha, beta = ph.beta, support = kernel.support();
-  const double delta_coef = ph.delta_sph * h * ph.eos.c0;
-  const double* __restrict x = f.x.data();
-  const double* __restrict y = f.y.data();
-  const double* __restrict vx = f.vx.data();
-  const double* __restrict vy = f.vy.data();
-  const double* __restrict rho = f.rho.data();
-  const double* __restrict p = f.p.data();
-  const double* __restrict c = f.c.data();
-  const double* __restrict m = f.mass.data();
+  const PairConstants pc{h, eta2, support * support, alpha, beta, 2.0 * ph.delta_sph * h * ph.eos.c0};
   const bool with_wall = wall && wgrid && wall->joins_sums && wall->size() > 0;
-  double* __restrict pr2 = out.p_over_rho2.data();
-  double* __restrict rho_h = out.rho_hydro.data();
-  const double gmag = ph.gravity_magnitude();
-  const bool hydro = delta_coef > 0.0 && ph.delta_hydrostatic && gmag > 0.0;
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    pr2[i] = p[i] / (rho[i] * rho[i]);
-    // Fourtakas et al. (2019), eq. 11: ρ^H from the depth below the reference free surface (Tait).
-    if (hydro) rho_h[i] = ph.eos.density(ph.eos.rho0 * gmag * std::max(0.0, ph.delta_reference_height + (ph.gx * x[i] + ph.gy * y[i]) / gmag));
+  const std::uint32_t* order = fgrid.order().data();
+
+  // Fluid–fluid pairs, once each, band by band (see the header comment).
+  const std::int64_t band_rows = fgrid.reach(support);
+  const std::int64_t bands = (fgrid.rows() + band_rows - 1) / band_rows;
+#pragma omp parallel
+  for (std::int64_t colour = 0; colour < 2; ++colour) {
+#pragma omp for schedule(dynamic, 1)
+    for (std::int64_t band = colour; band < bands; band += 2) {
+      const std::uint32_t first = fgrid.row_start(band * band_rows), last = fgrid.row_start((band + 1) * band_rows);
+      for (std::uint32_t k = first; k < last; ++k) {
+        PairSums own;
+        fgrid.for_each_forward_run(k, s.x[k], s.y[k], support, [&](std::uint32_t begin, std::uint32_t end) {
+          forward_run<K, kDelta, kHydro>(kernel, s, k, begin, end, pc, own);
+        });
+        s.sum_ax[k] += lanes::sum(own.ax); s.sum_ay[k] += lanes::sum(own.ay);
+        s.sum_vax[k] += lanes::sum(own.vax); s.sum_vay[k] += lanes::sum(own.vay);
+        s.sum_drho[k] += lanes::sum(own.drho); s.sum_ddiff[k] += lanes::sum(own.ddiff);
+        s.sum_mu_max[k] = std::max(s.sum_mu_max[k], lanes::max_of(own.mu_max));
+        s.sum_count[k] += lanes::sum(own.count);
+      }
+    }
   }
 
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i], rhoi = rho[i], ci = c[i];
-    const double pi_rho2 = pr2[i];
-    double ax = 0, ay = 0, vax = 0, vay = 0, drho = 0, ddiff = 0, mu_max = 0;
-    int count = 0;
-    fgrid.for_each_neighbour(xi, yi, x, y, support, [&](std::uint32_t j, double dx, double dy, double r2) {
-      if (r2 <= 0.0) return;  // itself (or an exactly coincident particle: no direction)
-      const double fr = kernel.dw_dr_over_r(std::sqrt(r2));  // ∇_iW_ij = x_ij · W′(r)/r
-      const double gx = dx * fr, gy = dy * fr;
-      const double dvx = vxi - vx[j], dvy = vyi - vy[j];
-      const double mj = m[j];
-      drho += mj * (dvx * gx + dvy * gy);
-      const double pterm = pi_rho2 + pr2[j];
-      ax -= mj * pterm * gx;
-      ay -= mj * pterm * gy;
-      const double vdotx = dvx * dx + dvy * dy;
-      if (vdotx < 0.0) {
-        const double mu = h * vdotx / (r2 + eta2);
-        const double pi_ij = (-alpha * 0.5 * (ci + c[j]) * mu + beta * mu * mu) / (0.5 * (rhoi + rho[j]));
-        vax -= mj * pi_ij * gx;
-        vay -= mj * pi_ij * gy;
-        mu_max = std::max(mu_max, -mu);
-      }
-      if (delta_coef > 0.0) {
-        const double jump = hydro ? (rho[j] - rhoi) - (rho_h[j] - rho_h[i]) : rho[j] - rhoi;
-        ddiff += delta_coef * 2.0 * jump * (-(dx * gx + dy * gy)) / (r2 + eta2) * mj / rho[j];
-      }
-      ++count;
-    });
-    out.ax[i] = ax; out.ay[i] = ay; out.vax[i] = vax; out.vay[i] = vay;
-    out.drho[i] = drho; out.ddiff[i] = ddiff; out.neighbours[i] = count;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t i = order[k];
+    out.ax[i] = s.sum_ax[k]; out.ay[i] = s.sum_ay[k]; out.vax[i] = s.sum_vax[k]; out.vay[i] = s.sum_vay[k];
+    out.drho[i] = s.sum_drho[k]; out.ddiff[i] = s.sum_ddiff[k]; out.neighbours[i] = static_cast<int>(s.sum_count[k]);
+    double mu_max = s.sum_mu_max[k];
 
     // Wall particles that join the sums: the same equations with the wall particle's state. Their
     // whole contribution (pressure, viscosity, continuity) is booked as wall terms for the ledger.
     double wax = 0, way = 0, wdrho = 0;
     if (with_wall) {
+      const double xi = s.x[k], yi = s.y[k], vxi = s.vx[k], vyi = s.vy[k], rhoi = s.rho[k], ci = s.c[k];
+      const double pi_rho2 = s.p_over_rho2[k];
       const double* wx = wall->x.data(); const double* wy = wall->y.data();
       const double* wvx = wall->vx.data(); const double* wvy = wall->vy.data();
       const double* wrho = wall->rho.data(); const double* wp = wall->p.data();
@@ -129,20 +241,45 @@ void compute_rates(const K& kernel, const Physics& ph, const FluidParticles& f, 
   }
 }
 
-// dρ_b/dt of wall particles from their fluid neighbours (Crespo et al. 2007, eq. 2: the boundary
-// particles obey the same continuity equation), into wall.drho.
+// The fluid sums of every particle; `s` must have been gathered on `fgrid` (gather_cell_ordered).
+// δ-SPH and its hydrostatic variant are compile-time switches, so the common case carries no
+// per-pair test for them.
 template <class K>
-void compute_wall_density_rate(const K& kernel, const FluidParticles& f, const NeighbourGrid& fgrid, WallParticles& wall) {
+void compute_rates(const K& kernel, const Physics& ph, const FluidParticles& f, const NeighbourGrid& fgrid,
+                   CellOrdered& s, const WallParticles* wall, const NeighbourGrid* wgrid, Rates& out) {
+  const bool delta = ph.delta_sph > 0.0;
+  const bool hydro = delta && ph.delta_hydrostatic && ph.gravity_magnitude() > 0.0;
+  if (!delta) compute_rates_impl<K, false, false>(kernel, ph, f, fgrid, s, wall, wgrid, out);
+  else if (!hydro) compute_rates_impl<K, true, false>(kernel, ph, f, fgrid, s, wall, wgrid, out);
+  else compute_rates_impl<K, true, true>(kernel, ph, f, fgrid, s, wall, wgrid, out);
+}
+
+// dρ_b/dt of wall particles from their fluid neighbours (Crespo et al. 2007, eq. 2: the boundary
+// particles obey the same continuity equation), into wall.drho. Reads the cell-ordered fluid.
+template <class K>
+void compute_wall_density_rate(const K& kernel, const CellOrdered& s, const NeighbourGrid& fgrid, WallParticles& wall) {
   const std::size_t nb = wall.size();
   const double support = kernel.support();
+  const double* __restrict x = s.x.data();
+  const double* __restrict y = s.y.data();
+  const double* __restrict vx = s.vx.data();
+  const double* __restrict vy = s.vy.data();
+  const double* __restrict m = s.mass.data();
 #pragma omp parallel for schedule(static)
   for (std::size_t b = 0; b < nb; ++b) {
     const double xb = wall.x[b], yb = wall.y[b], vxb = wall.vx[b], vyb = wall.vy[b];
     double drho = 0.0;
-    fgrid.for_each_neighbour(xb, yb, f.x.data(), f.y.data(), support, [&](std::uint32_t j, double dx, double dy, double r2) {
-      if (r2 <= 0.0) return;
-      const double fr = kernel.dw_dr_over_r(std::sqrt(r2));
-      drho += f.mass[j] * ((vxb - f.vx[j]) * dx * fr + (vyb - f.vy[j]) * dy * fr);
+    fgrid.for_each_candidate_run(xb, yb, support, [&](std::uint32_t begin, std::uint32_t end) {
+      using lanes::D;
+      const D lane = {0.0, 1.0, 2.0, 3.0};
+      D run = {};
+      for (std::uint32_t j = begin; j < end; j += lanes::kWidth) {
+        const D dx = xb - lanes::load(x + j), dy = yb - lanes::load(y + j);
+        const lanes::M valid = (lane + static_cast<double>(j)) < static_cast<double>(end);
+        const D fr = lanes::select(valid, kernel.dw_dr_over_r_any(lanes::sqrt(dx * dx + dy * dy)), D{});
+        run += lanes::load(m + j) * ((vxb - lanes::load(vx + j)) * dx * fr + (vyb - lanes::load(vy + j)) * dy * fr);
+      }
+      drho += lanes::sum(run);
     });
     wall.drho[b] = drho;
   }

@@ -32,6 +32,25 @@ struct TaitEOS {
   // Inverse: density for a given pressure.
   double density(double p) const { return rho0 * std::pow(p / B() + 1.0, 1.0 / gamma); }
 
+  // The same pressure and sound speed with the constants folded once (B, 1/ρ0), for the
+  // integrator's per-particle loops: no division, and no pow() for γ = 7, so they vectorise. They
+  // agree with pressure() and sound_speed() to a few ulp (ρ·(1/ρ0) for ρ/ρ0).
+  struct Folded {
+    double B, inv_rho0, c0, gamma;
+    bool seven;
+    double pressure(double rho) const {
+      const double r = rho * inv_rho0;
+      if (seven) { const double r2 = r * r, r3 = r2 * r; return B * (r3 * r3 * r - 1.0); }
+      return B * (std::pow(r, gamma) - 1.0);
+    }
+    double sound_speed(double rho) const {
+      const double r = rho * inv_rho0;
+      if (seven) return c0 * r * r * r;
+      return c0 * std::pow(r, 0.5 * (gamma - 1.0));
+    }
+  };
+  Folded folded() const { return Folded{B(), 1.0 / rho0, c0, gamma, gamma == 7.0}; }
+
  private:
   double pow_gamma(double r) const {
     if (gamma == 7.0) { const double r2 = r * r, r3 = r2 * r; return r3 * r3 * r; }

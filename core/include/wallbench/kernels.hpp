@@ -4,8 +4,11 @@
 //  - Wendland C2, Wendland (1995); 2D normalisation 7/(4πh²) on support 2h (as in DualSPHysics/PySPH).
 // Each kernel is a small value type with inline w(r) and dw_dr(r) so that the core can be
 // templated on it: no virtual call or branch on the kernel type inside a pair loop.
+#include <algorithm>
 #include <cmath>
 #include <string>
+
+#include "wallbench/lanes.hpp"
 
 namespace wallbench {
 
@@ -34,6 +37,17 @@ struct CubicSplineKernel {
     if (q < 2.0) { const double t = 2.0 - q; return -norm * inv_h * inv_h * 0.5 * t * t / q; }
     return 0.0;
   }
+  // The same W′(r)/r for any r ≥ 0 without a branch (selects only, zero beyond the support), for a
+  // double or four lanes (lanes.hpp): the vectorised pair loops also visit candidates outside the
+  // support.
+  template <class T>
+  T dw_dr_over_r_any(T r) const {
+    const T q = r * inv_h;
+    const double k = norm * inv_h * inv_h;
+    const T inner = k * (-2.0 + 1.5 * q);
+    const T t = lanes::max(2.0 - q, 0.0), outer = -k * 0.5 * t * t / lanes::max(q, 1.0);
+    return lanes::select(q < 1.0, inner, outer);
+  }
 };
 
 struct WendlandC2Kernel {
@@ -58,6 +72,13 @@ struct WendlandC2Kernel {
     const double q = r * inv_h;
     if (q >= 2.0) return 0.0;
     const double t = 1.0 - 0.5 * q;
+    return -5.0 * norm * inv_h * inv_h * t * t * t;
+  }
+  // The same W′(r)/r for any r ≥ 0 without a branch (zero beyond the support), for a double or
+  // four lanes (lanes.hpp): the vectorised pair loops also visit candidates outside the support.
+  template <class T>
+  T dw_dr_over_r_any(T r) const {
+    const T t = lanes::max(1.0 - 0.5 * (r * inv_h), 0.0);
     return -5.0 * norm * inv_h * inv_h * t * t * t;
   }
 };

@@ -50,25 +50,64 @@ class NeighbourGrid {
     for (std::size_t i = 0; i < n; ++i) order_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
   }
 
+  // Calls f(begin, end) once per grid row for the contiguous run [begin, end) of positions in
+  // `order()` whose cells cover the square of half-width `radius` around p. The points of one row of
+  // cells are contiguous in the cell order, so a pair loop over data gathered in that order reads
+  // unit-stride memory without an index per candidate, and the compiler can vectorise it.
+  template <class F>
+  void for_each_candidate_run(double px, double py, double radius, F&& f) const {
+    if (n_ == 0) return;
+    const std::int64_t ci = clamp_x(static_cast<std::int64_t>(std::floor((px - x0_) * inv_cell_)));
+    const std::int64_t cj = clamp_y(static_cast<std::int64_t>(std::floor((py - y0_) * inv_cell_)));
+    const std::int64_t reach = this->reach(radius);
+    const std::int64_t col_lo = std::max<std::int64_t>(0, ci - reach), col_hi = std::min(nx_ - 1, ci + reach);
+    for (std::int64_t jj = std::max<std::int64_t>(0, cj - reach); jj <= std::min(ny_ - 1, cj + reach); ++jj) {
+      const std::int64_t row = jj * nx_;
+      const std::uint32_t begin = start_[row + col_lo], end = start_[row + col_hi + 1];
+      if (begin < end) f(begin, end);
+    }
+  }
+
+  // The forward half of the stencil of the point at position k of `order()` (located at p): calls
+  // f(begin, end) for the runs of positions after k whose cells can hold a neighbour within
+  // `radius` — the rest of k's own row of cells, then the `reach` rows above. Every pair of points
+  // within `radius` is visited exactly once over all k, from its earlier point in the cell order.
+  template <class F>
+  void for_each_forward_run(std::uint32_t k, double px, double py, double radius, F&& f) const {
+    if (n_ == 0) return;
+    const std::int64_t ci = clamp_x(static_cast<std::int64_t>(std::floor((px - x0_) * inv_cell_)));
+    const std::int64_t cj = clamp_y(static_cast<std::int64_t>(std::floor((py - y0_) * inv_cell_)));
+    const std::int64_t reach = this->reach(radius);
+    const std::int64_t col_lo = std::max<std::int64_t>(0, ci - reach), col_hi = std::min(nx_ - 1, ci + reach);
+    const std::uint32_t own_end = start_[cj * nx_ + col_hi + 1];
+    if (k + 1 < own_end) f(k + 1, own_end);
+    for (std::int64_t jj = cj + 1; jj <= std::min(ny_ - 1, cj + reach); ++jj) {
+      const std::uint32_t begin = start_[jj * nx_ + col_lo], end = start_[jj * nx_ + col_hi + 1];
+      if (begin < end) f(begin, end);
+    }
+  }
+
+  // Rows of cells and the first position of each row in `order()` (row r spans
+  // [row_start(r), row_start(r + 1))), for splitting the points into bands of whole rows.
+  std::int64_t rows() const { return ny_; }
+  std::uint32_t row_start(std::int64_t r) const { return start_[std::min(r, ny_) * nx_]; }
+  // How many rows (and columns) of cells on each side a search of `radius` spans.
+  std::int64_t reach(double radius) const {
+    return radius <= cell_ ? 1 : static_cast<std::int64_t>(std::ceil(radius * inv_cell_));
+  }
+
   // Calls f(j, dx, dy, r2) for every point j with r2 = |p − x_j|² < radius², dx = px − x_j.
   template <class F>
   void for_each_neighbour(double px, double py, const double* x, const double* y, double radius, F&& f) const {
-    if (n_ == 0) return;
     const double r2max = radius * radius;
-    const std::int64_t ci = clamp_x(static_cast<std::int64_t>(std::floor((px - x0_) * inv_cell_)));
-    const std::int64_t cj = clamp_y(static_cast<std::int64_t>(std::floor((py - y0_) * inv_cell_)));
-    const std::int64_t reach = radius <= cell_ ? 1 : static_cast<std::int64_t>(std::ceil(radius * inv_cell_));
-    for (std::int64_t jj = std::max<std::int64_t>(0, cj - reach); jj <= std::min(ny_ - 1, cj + reach); ++jj) {
-      const std::int64_t row = jj * nx_;
-      const std::uint32_t begin = start_[row + std::max<std::int64_t>(0, ci - reach)];
-      const std::uint32_t end = start_[row + std::min(nx_ - 1, ci + reach) + 1];
+    for_each_candidate_run(px, py, radius, [&](std::uint32_t begin, std::uint32_t end) {
       for (std::uint32_t k = begin; k < end; ++k) {
         const std::uint32_t j = order_[k];
         const double dx = px - x[j], dy = py - y[j];
         const double r2 = dx * dx + dy * dy;
         if (r2 < r2max) f(j, dx, dy, r2);
       }
-    }
+    });
   }
 
   const std::vector<std::uint32_t>& order() const { return order_; }

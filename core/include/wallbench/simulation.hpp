@@ -18,7 +18,7 @@
 
 namespace wallbench {
 
-namespace detail { struct Rates; }
+namespace detail { struct Rates; struct CellOrdered; }
 
 // The energy ledger (docs/core.md "Energy ledger"): residual = K + Φ + U + D − W − E0, with the wall
 // work W booked in two parts so that a reader can tell a force from a correction:
@@ -113,6 +113,9 @@ class Simulation {
   void place_fluid();
   void evaluate_rates(double time_of_state);
   double choose_time_step() const;
+  // Half the kernel support: a particle's candidates are 5×5 cells (25 h²) instead of 3×3 of the
+  // support (36 h²), 30 % fewer pairs tested for ~13 h² of support (docs/performance.md).
+  double fluid_cell_size() const { return 0.5 * scenario_.physics.kernel.support(); }
   void update_eos();
   void sort_by_cell();
   void settle();
@@ -129,7 +132,10 @@ class Simulation {
   unsigned stages_ = 0;
   FluidParticles fluid_;
   WallParticles wall_;
-  std::unique_ptr<detail::Rates> rates_now_, rates_prev_;
+  // The rates of the last evaluation. One set suffices: the first half-kick consumes them before
+  // the evaluation at t_{n+1} overwrites them, and the second half-kick uses the new ones.
+  std::unique_ptr<detail::Rates> rates_;
+  std::unique_ptr<detail::CellOrdered> cell_ordered_;   // the pair loops' inputs in grid order
   NeighbourGrid fluid_grid_, wall_grid_;
   bool wall_grid_built_ = false;
   std::vector<double> vhx_, vhy_, rho_half_;   // v and ρ at the half step
