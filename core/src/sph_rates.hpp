@@ -10,7 +10,7 @@
 //
 // Each pair is evaluated once (the forward half of the cell stencil, neighbour_grid.hpp) and added
 // to both particles with the pair term's sign: F_ji = −F_ij exactly for equal masses. The pair loop
-// runs over the fluid gathered in cell order, four candidates at a time (lanes.hpp). OpenMP splits
+// runs over the fluid gathered in cell order, four candidates at a time with AVX, two with SSE2 only (lanes.hpp). OpenMP splits
 // the grid into bands of rows, as many rows as the search reaches: a band's pairs touch only itself
 // and the next band, so the even bands run in parallel, then the odd ones, with no atomics, and the
 // order in which a particle's terms are added does not depend on the thread count
@@ -35,7 +35,7 @@ struct CellOrdered {
   std::vector<double> x, y, vx, vy, rho, p_over_rho2, c, mass, rho_hydro;
   // The fluid–fluid sums, accumulated in cell order (zeroed by gather_cell_ordered).
   std::vector<double> sum_ax, sum_ay, sum_vax, sum_vay, sum_drho, sum_ddiff, sum_mu_max, sum_count;
-  // n particles plus lanes::kWidth − 1 of padding, so a run's last group of four lanes can be
+  // n particles plus lanes::kWidth − 1 of padding, so a run's last group of lanes can be
   // loaded whole (its lanes past the run are masked). Padding: finite, massless, ρ = 1.
   // ρ^H is held only when the hydrostatic δ-SPH variant needs it (memory: docs/performance.md).
   void resize(std::size_t n, bool hydro) {
@@ -87,8 +87,8 @@ inline void gather_cell_ordered(const Physics& ph, const FluidParticles& f, cons
   }
 }
 
-// The pair terms of particle k (cell order) with one forward run [begin, end) of candidates, four
-// at a time, added to k's running sums `own` and to the candidates' sums in `s`. Branch-free: a
+// The pair terms of particle k (cell order) with one forward run [begin, end) of candidates, a
+// group of lanes at a time, added to k's running sums `own` and to the candidates' sums in `s`. Branch-free: a
 // candidate beyond the support gets W′ = 0 from the kernel and is masked out of the viscous
 // criterion; lanes past `end` (the arrays are padded) are masked to zero and, in the last group,
 // not written back.
@@ -113,7 +113,7 @@ inline void forward_run(const K& kernel, CellOrdered& s, std::uint32_t k, std::u
                            s.sum_drho.data(), s.sum_ddiff.data(), s.sum_mu_max.data(), s.sum_count.data()};
   const double xi = x[k], yi = y[k], vxi = vx[k], vyi = vy[k], rhoi = rho[k], ci = c[k], pi_rho2 = pr2[k], mi = m[k];
   const double rhoh_i = kHydro ? rho_h[k] : 0.0, vol_i = mi / rhoi;
-  const D lane = {0.0, 1.0, 2.0, 3.0}, zero = {};
+  const D lane = lanes::iota(), zero = {};
   for (std::uint32_t j = begin; j < end; j += lanes::kWidth) {
     const D dx = xi - load(x + j), dy = yi - load(y + j);
     const D r2 = dx * dx + dy * dy;
@@ -150,14 +150,10 @@ inline void forward_run(const K& kernel, CellOrdered& s, std::uint32_t k, std::u
     const D to_j[8] = {mi * px, mi * py, mi * qx, mi * qy, mi * dvg, diff_j, mu_abs, count};
     if (j + lanes::kWidth <= end) {
       for (int q = 0; q < 6; ++q) {
-        D v = load(sums[q] + j);
-        v += to_j[q];
-        std::memcpy(sums[q] + j, &v, sizeof v);
+        lanes::store(sums[q] + j, load(sums[q] + j) + to_j[q]);
       }
-      D v = lanes::max(load(sums[6] + j), to_j[6]);
-      std::memcpy(sums[6] + j, &v, sizeof v);
-      v = load(sums[7] + j) + to_j[7];
-      std::memcpy(sums[7] + j, &v, sizeof v);
+      lanes::store(sums[6] + j, lanes::max(load(sums[6] + j), to_j[6]));
+      lanes::store(sums[7] + j, load(sums[7] + j) + to_j[7]);
     } else {
       // The run's last group: only its valid lanes belong to this band's window.
       for (std::uint32_t l = 0; l < end - j; ++l) {
@@ -271,7 +267,7 @@ void compute_wall_density_rate(const K& kernel, const CellOrdered& s, const Neig
     double drho = 0.0;
     fgrid.for_each_candidate_run(xb, yb, support, [&](std::uint32_t begin, std::uint32_t end) {
       using lanes::D;
-      const D lane = {0.0, 1.0, 2.0, 3.0};
+      const D lane = lanes::iota();
       D run = {};
       for (std::uint32_t j = begin; j < end; j += lanes::kWidth) {
         const D dx = xb - lanes::load(x + j), dy = yb - lanes::load(y + j);
