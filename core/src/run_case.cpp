@@ -393,7 +393,8 @@ int run_case(const RunOptions& opt) {
   std::string status = "ok", message;
   if (sim.settle_report().diverged) {
     status = "diverged";
-    message = "the state became non-finite in the settle phase before release, at settle step " +
+    message = (sim.divergence().reason.empty() ? std::string("the state became non-finite") : sim.divergence().reason) +
+              " in the settle phase before release, at settle step " +
               std::to_string(sim.settle_report().steps) + ", t = " + std::to_string(sim.settle_report().duration) +
               " s (the wall treatment cannot hold this fluid at rest; docs/core.md \"Fair start\")";
   }
@@ -405,7 +406,10 @@ int run_case(const RunOptions& opt) {
     while (status == "ok" && sim.time() < T.end * (1.0 - 1e-12) && sim.steps() < T.max_steps) {
       if (!sim.advance()) {
         status = "diverged";
-        message = "state became non-finite at step " + std::to_string(sim.steps()) + ", t = " + std::to_string(sim.time()) + " s";
+        std::string ids;
+        for (auto id : sim.divergence().particle_ids) ids += (ids.empty() ? "" : ", ") + std::to_string(id);
+        message = sim.divergence().reason + " at step " + std::to_string(sim.steps()) + ", t = " + std::to_string(sim.time()) +
+                  " s; particle ids: " + (ids.empty() ? "none" : ids);
         break;
       }
       read_sensors();
@@ -503,6 +507,9 @@ int run_case(const RunOptions& opt) {
       {"profile_seconds", {{"neighbours", prof.neighbours}, {"rates", prof.rates}, {"boundary", prof.boundary},
                            {"integrate", prof.integrate}, {"diagnostics", prof.diagnostics}}},
       {"frames", vtk ? vtk->frames() : 0}};
+  if (status == "diverged" && !sim.divergence().reason.empty())
+    summary["divergence"] = {{"reason", sim.divergence().reason}, {"step", sim.steps()}, {"time", sim.time()},
+                             {"particle_ids", sim.divergence().particle_ids}};
   write_file_atomically(out / "summary.json", summary.dump(2));
   manifest["status"] = status;
   manifest["message"] = message;

@@ -377,6 +377,10 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
   s.time.max_steps = static_cast<std::int64_t>(t.positive("max_steps", 5.0e7));
   s.time.sort_every = t.integer("sort_every", 25);
   s.time.checkpoint_at = t.number("checkpoint_at", -1.0);
+  s.time.dt_floor_fraction = t.positive("dt_floor_fraction", 1e-3);
+  if (s.time.dt_floor_fraction >= 1.0)
+    throw InputError(t.path("dt_floor_fraction"), "must lie in (0, 1), got " + std::to_string(s.time.dt_floor_fraction),
+                     "omit it (1e-3: the run stops when dt falls below a thousandth of its first value)");
   t.finish();
   top.set_resolved("time", t.resolved());
   if (s.time.cfl > 1.0) throw InputError(t.path("cfl"), "a Courant number above 1 is unstable", "use 0.1–0.3");

@@ -410,7 +410,7 @@ void Simulation::evaluate_rates(double time_of_state) {
   profile_.boundary += omp_get_wtime() - t3;
 }
 
-double Simulation::choose_time_step() const {
+double Simulation::choose_time_step(double* criteria_dt) const {
   const auto& ph = scenario_.physics;
   const auto& r = *rates_;
   const std::size_t n = fluid_.size();
@@ -431,6 +431,7 @@ double Simulation::choose_time_step() const {
     StepContext ctx{*scenario_.container, ph, time_, dt, steps_, nullptr};
     dt = std::min(dt, boundary_->max_time_step(ctx, fluid_));
   }
+  if (criteria_dt) *criteria_dt = dt;
   const double remaining = settling_ ? INFINITY : t.end - time_;
   if (remaining > 0 && dt > remaining) dt = remaining;
   else if (remaining > 0 && dt > 0.5 * remaining) dt = 0.5 * remaining;  // no sliver of a last step
@@ -445,7 +446,18 @@ bool Simulation::advance() {
     sort_by_cell();
     profile_.neighbours += omp_get_wtime() - t0;
   }
-  dt_ = choose_time_step();
+  double criteria_dt = 0.0;  // before the clip that lands the last step on time.end
+  dt_ = choose_time_step(&criteria_dt);
+  if (dt_first_ <= 0.0) {
+    dt_first_ = criteria_dt;
+  } else if (!(criteria_dt >= scenario_.time.dt_floor_fraction * dt_first_)) {
+    // A collapsing step is a blow-up in slow motion; stop before stepping, the state intact.
+    divergence_.reason = "the time step collapsed to " + std::to_string(criteria_dt) + " s, below time.dt_floor_fraction = " +
+                         std::to_string(scenario_.time.dt_floor_fraction) + " of the first step's " +
+                         std::to_string(dt_first_) + " s (the particles listed set it)";
+    divergence_.particle_ids = ids_setting_time_step(kMaxDivergenceIds);
+    return false;
+  }
   const double dt = dt_;
   const std::size_t n = fluid_.size();
   const TaitEOS::Folded law = eos.folded();
@@ -467,6 +479,7 @@ bool Simulation::advance() {
   ledger_.dissipated += k2.dissipated;
   ledger_.wall_work_force += k2.wall_work;
   const bool bad = k2.bad;
+  if (bad) divergence_ = {"the state became non-finite (or a density non-positive)", ids_not_finite(kMaxDivergenceIds)};
   profile_.integrate += omp_get_wtime() - t0;
 
   t0 = omp_get_wtime();
@@ -516,6 +529,37 @@ bool Simulation::advance() {
   count_outside();
   profile_.diagnostics += omp_get_wtime() - t0;
   return !bad;
+}
+
+// The particles whose own time-step criteria (acoustic, viscous, force; choose_time_step) are the
+// smallest, smallest first.
+std::vector<std::int64_t> Simulation::ids_setting_time_step(std::size_t count) const {
+  const auto& ph = scenario_.physics;
+  const auto& t = scenario_.time;
+  const auto& r = *rates_;
+  std::vector<std::pair<double, std::int64_t>> dts(fluid_.size());
+  for (std::size_t i = 0; i < fluid_.size(); ++i) {
+    const double v = std::hypot(fluid_.vx[i], fluid_.vy[i]), c = fluid_.c[i];
+    double dt = t.cfl * ph.h / (c + v);
+    dt = std::min(dt, t.cfl * ph.h / (c + 1.2 * (ph.alpha * c + ph.beta * r.mu_max[i]) + r.mu_max[i]));
+    const double a = std::hypot(r.ax[i] + r.vax[i] + r.wall.ax[i] + ph.gx, r.ay[i] + r.vay[i] + r.wall.ay[i] + ph.gy);
+    if (a > 0) dt = std::min(dt, t.force_factor * std::sqrt(ph.h / a));
+    dts[i] = {std::isnan(dt) ? -1.0 : dt, fluid_.id[i]};  // NaN first: it is what broke
+  }
+  const std::size_t k = std::min(count, dts.size());
+  std::partial_sort(dts.begin(), dts.begin() + static_cast<std::ptrdiff_t>(k), dts.end());
+  std::vector<std::int64_t> ids;
+  for (std::size_t i = 0; i < k; ++i) ids.push_back(dts[i].second);
+  return ids;
+}
+
+std::vector<std::int64_t> Simulation::ids_not_finite(std::size_t count) const {
+  std::vector<std::int64_t> ids;
+  for (std::size_t i = 0; i < fluid_.size() && ids.size() < count; ++i) {
+    const double all = fluid_.x[i] + fluid_.y[i] + fluid_.vx[i] + fluid_.vy[i] + fluid_.rho[i];
+    if (!std::isfinite(all) || fluid_.rho[i] <= 0.0) ids.push_back(fluid_.id[i]);
+  }
+  return ids;
 }
 
 double Simulation::mechanical_energy_now() const {
@@ -634,7 +678,7 @@ void unpack_rates(const nlohmann::json& j, Rates& r) {
 nlohmann::json Simulation::checkpoint() const {
   nlohmann::json j;
   j["format"] = "wallbench-checkpoint-2";
-  j["time"] = time_; j["dt"] = dt_; j["steps"] = steps_;
+  j["time"] = time_; j["dt"] = dt_; j["steps"] = steps_; j["dt_first"] = dt_first_;
   j["fluid"] = {{"x", fluid_.x}, {"y", fluid_.y}, {"vx", fluid_.vx}, {"vy", fluid_.vy}, {"rho", fluid_.rho},
                 {"mass", fluid_.mass}, {"id", fluid_.id}};
   j["wall"] = {{"x", wall_.x}, {"y", wall_.y}, {"vx", wall_.vx}, {"vy", wall_.vy}, {"rho", wall_.rho}, {"p", wall_.p},
@@ -665,7 +709,7 @@ void Simulation::restore(const nlohmann::json& j) {
   if (j.value("format", "") != "wallbench-checkpoint-2")
     throw InputError("checkpoint", "is not a wallbench checkpoint (format " + j.value("format", std::string("?")) + ")",
                      "pass a checkpoint.json written by `wallbench run`");
-  time_ = j.at("time"); dt_ = j.at("dt"); steps_ = j.at("steps");
+  time_ = j.at("time"); dt_ = j.at("dt"); steps_ = j.at("steps"); dt_first_ = j.value("dt_first", 0.0);
   const auto& f = j.at("fluid");
   f.at("x").get_to(fluid_.x); f.at("y").get_to(fluid_.y); f.at("vx").get_to(fluid_.vx); f.at("vy").get_to(fluid_.vy);
   f.at("rho").get_to(fluid_.rho); f.at("mass").get_to(fluid_.mass); f.at("id").get_to(fluid_.id);

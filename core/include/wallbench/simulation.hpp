@@ -70,7 +70,13 @@ class Simulation {
   // evaluates the rates and E0 at release. If the settle diverges, settle_report().diverged is set
   // and nothing is released (the caller reports the run as diverged).
   void initialise();
-  // One time step. Returns false when the state became non-finite (the run diverged).
+  // Why the last advance() returned false: what happened, and the ids of the particles involved
+  // (the non-finite ones, or those that set the collapsed time step), at most kMaxDivergenceIds.
+  struct Divergence { std::string reason; std::vector<std::int64_t> particle_ids; };
+  static constexpr std::size_t kMaxDivergenceIds = 10;
+  const Divergence& divergence() const { return divergence_; }
+  // One time step. Returns false when the run diverged: the state became non-finite, or the time
+  // step fell below time.dt_floor_fraction of the run's first step (divergence() says which).
   bool advance();
 
   double time() const { return time_; }
@@ -112,7 +118,7 @@ class Simulation {
  private:
   void place_fluid();
   void evaluate_rates(double time_of_state);
-  double choose_time_step() const;
+  double choose_time_step(double* criteria_dt = nullptr) const;  // criteria_dt: before the end-time clip
   // Half the kernel support: a particle's candidates are 5×5 cells (25 h²) instead of 3×3 of the
   // support (36 h²), 30 % fewer pairs tested for ~13 h² of support (docs/performance.md).
   double fluid_cell_size() const { return 0.5 * scenario_.physics.kernel.support(); }
@@ -126,6 +132,8 @@ class Simulation {
   void check_penetration(bool full, bool before_correction);
   void count_outside();
   double mechanical_energy_now() const;
+  std::vector<std::int64_t> ids_setting_time_step(std::size_t count) const;
+  std::vector<std::int64_t> ids_not_finite(std::size_t count) const;
 
   Scenario scenario_;
   std::shared_ptr<BoundaryTreatment> boundary_;
@@ -154,6 +162,8 @@ class Simulation {
   EnergyLedger ledger_;
   PenetrationCount penetration_;
   Profile profile_;
+  Divergence divergence_;
+  double dt_first_ = 0.0;  // the first step's dt (of the settle, else of the run): the floor's reference
   double time_ = 0.0, dt_ = 0.0, lowest_ = 0.0;
   std::int64_t steps_ = 0;
 };
