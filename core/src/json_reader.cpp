@@ -53,6 +53,17 @@ double JsonReader::positive(const std::string& key, double default_value) {
   return v;
 }
 
+double JsonReader::in_range(const std::string& key, double default_value, double lo, double hi, const std::string& unit,
+                            const std::string& fix) {
+  const double v = number(key, default_value);
+  if (!(v >= lo && v <= hi))
+    throw InputError(path(key),
+                     "must lie in [" + nlohmann::json(lo).dump() + ", " + nlohmann::json(hi).dump() + "]" +
+                         (unit.empty() ? "" : " " + unit) + ", got " + nlohmann::json(v).dump(),
+                     fix);
+  return v;
+}
+
 double JsonReader::required_positive(const std::string& key) {
   const double v = required_number(key);
   if (!(v > 0.0))

@@ -320,7 +320,7 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
   // Resolution.
   JsonReader res(top.raw("resolution"), top.path("resolution"));
   s.physics.dx = res.required_positive("dx");
-  const double h_over_dx = res.positive("h_over_dx", 1.3);
+  const double h_over_dx = res.in_range("h_over_dx", 1.3, 1.0, 3.0, "", "1.3 (PySPH, DualSPHysics) to 2; below 1 a particle has too few neighbours");
   res.finish();
   top.set_resolved("resolution", res.resolved());
   s.physics.h = h_over_dx * s.physics.dx;
@@ -329,24 +329,28 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
 
   // Physics.
   JsonReader ph(top.raw("physics"), top.path("physics"));
-  s.physics.eos.rho0 = ph.positive("rho0", 1000.0);
+  // Admissible ranges (docs/scenario.md): wide enough for any weakly compressible case, narrow
+  // enough that a typo (1e300, a sign) is refused before it hangs or blows up the run.
+  s.physics.eos.rho0 = ph.in_range("rho0", 1000.0, 1e-3, 1e5, "kg/m³", "1000 for water");
   const auto g = ph.numbers("gravity", 2, {0.0, -9.81});
+  for (int k = 0; k < 2; ++k)
+    if (!(std::abs(g[k]) <= 1000.0))
+      throw InputError(ph.path("gravity") + "/" + std::to_string(k), "must lie in [-1000, 1000] m/s², got " + nlohmann::json(g[k]).dump(),
+                       "[0, -9.81] for Earth");
   s.physics.gx = g[0];
   s.physics.gy = g[1];
-  s.physics.eos.gamma = ph.positive("gamma", 7.0);
-  const double c0_given = ph.number("c0", 0.0);
-  const double c0_factor = ph.positive("c0_factor", 10.0);
+  s.physics.eos.gamma = ph.in_range("gamma", 7.0, 1.0, 10.0, "", "7 for water (Batchelor 1967; Monaghan 1994)");
+  const double c0_given = ph.in_range("c0", 0.0, 0.0, 1e5, "m/s", "omit it (0) for c0 = c0_factor·√(2 g H)");
+  const double c0_factor = ph.in_range("c0_factor", 10.0, 1.0, 1000.0, "",
+                                       "10 (Mach ≈ 0.1: density within ~1 %, Monaghan 1994)");
   s.physics.kernel.type = kernel_type(ph.choice("kernel", "wendland_c2", {"wendland_c2", "cubic_spline"}));
   s.physics.kernel.h = s.physics.h;
-  s.physics.alpha = ph.number("alpha", 0.1);
-  s.physics.beta = ph.number("beta", 0.0);
-  s.physics.eta_factor = ph.positive("eta_factor", 0.1);
-  s.physics.delta_sph = ph.number("delta_sph", 0.0);
+  s.physics.alpha = ph.in_range("alpha", 0.1, 0.0, 10.0, "", "alpha ≈ 0.01–0.1 for water");
+  s.physics.beta = ph.in_range("beta", 0.0, 0.0, 10.0, "", "beta = 0 for water, 2 alpha for shocks (Monaghan 1992)");
+  s.physics.eta_factor = ph.in_range("eta_factor", 0.1, 1e-6, 1.0, "", "0.1 (Monaghan 1992: ϕ = 0.1 h)");
+  s.physics.delta_sph = ph.in_range("delta_sph", 0.0, 0.0, 1.0, "", "0 (off) or ≈ 0.1 (Molteni & Colagrossi 2009)");
   s.physics.delta_hydrostatic = ph.choice("delta_sph_variant", "molteni_colagrossi", {"molteni_colagrossi", "fourtakas"}) == "fourtakas";
   s.hydrostatic_initial_density = ph.boolean("hydrostatic_initial_density", true);
-  if (s.physics.alpha < 0 || s.physics.beta < 0) throw InputError(ph.path("alpha"), "viscosity coefficients must be >= 0", "use alpha ≈ 0.01–0.1, beta = 0 for water");
-  if (s.physics.delta_sph < 0) throw InputError(ph.path("delta_sph"), "must be >= 0", "0 (off) or ≈ 0.1");
-  if (c0_given < 0) throw InputError(ph.path("c0"), "must be >= 0 (0 = automatic)", "omit it for c0 = c0_factor·√(2 g H)");
 
   // Highest fluid point above the container's lowest point: the fall height H.
   const geometry::Point2 gvec{s.physics.gx, s.physics.gy};
@@ -370,8 +374,8 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
   // Time.
   JsonReader t(top.raw("time"), top.path("time"));
   s.time.end = t.required_positive("end");
-  s.time.cfl = t.positive("cfl", 0.25);
-  s.time.force_factor = t.positive("force_factor", 0.25);
+  s.time.cfl = t.in_range("cfl", 0.25, 1e-6, 1.0, "", "0.25; the dam break turns unstable between 0.30 and 0.35 (docs/performance.md)");
+  s.time.force_factor = t.in_range("force_factor", 0.25, 1e-6, 100.0, "", "0.25 (a large value switches the force criterion off)");
   s.time.output_interval = t.positive("output_interval", std::max(s.time.end / 40.0, 1e-6));
   s.time.series_interval = t.positive("series_interval", std::max(s.time.end / 400.0, 1e-7));
   s.time.max_steps = static_cast<std::int64_t>(t.positive("max_steps", 5.0e7));

@@ -62,6 +62,15 @@ TEST(BadInput, EachInvalidScenarioGivesOneMessageAndExitCode2) {
       {"bad_param_value", [](auto& j) { j["boundary"] = {{"name", "dynamic"}, {"params", {{"layers", 0}}}}; }, {"/boundary/params/layers"}},
       {"bad_container", [](auto& j) { j["container"]["width"] = -1.0; }, {"/container/width"}},
       {"plugin_file_missing", [](auto& j) { j["plugins"] = {"nowhere/libwallbench_x.so"}; }, {"libwallbench_x.so", "does not exist"}},
+      // Physical ranges (docs/scenario.md): each of these was accepted and hung or blew up in step 1–2.
+      {"huge_gravity", [](auto& j) { j["physics"] = {{"gravity", {1e300, -9.81}}}; }, {"/physics/gravity/0", "must lie in [-1000, 1000]"}},
+      {"huge_alpha", [](auto& j) { j["physics"] = {{"alpha", 1e300}}; }, {"/physics/alpha", "must lie in [0"}},
+      {"huge_beta", [](auto& j) { j["physics"] = {{"beta", 1e300}}; }, {"/physics/beta", "must lie in [0"}},
+      {"huge_gamma", [](auto& j) { j["physics"] = {{"gamma", 1e300}}; }, {"/physics/gamma", "must lie in [1"}},
+      {"huge_c0_factor", [](auto& j) { j["physics"] = {{"c0_factor", 1e300}}; }, {"/physics/c0_factor", "must lie in [1"}},
+      {"negative_alpha", [](auto& j) { j["physics"] = {{"alpha", -0.1}}; }, {"/physics/alpha", "must lie in"}},
+      {"tiny_h_over_dx", [](auto& j) { j["resolution"]["h_over_dx"] = 0.1; }, {"/resolution/h_over_dx", "must lie in [1"}},
+      {"cfl_above_one", [](auto& j) { j["time"]["cfl"] = 2.0; }, {"/time/cfl", "must lie in"}},
   };
   for (const auto& c : cases) {
     const auto dir = test::temp_dir("bad_" + c.name);
