@@ -40,19 +40,6 @@ struct KickArrays {
 };
 struct KickResult { double dissipated = 0, wall_work = 0; bool bad = false; };
 
-template <bool kSeven>
-double tait_pressure(const TaitEOS::Folded& law, double rho) {
-  const double r = rho * law.inv_rho0;
-  if constexpr (kSeven) { const double r2 = r * r, r3 = r2 * r; return law.B * (r3 * r3 * r - 1.0); }
-  return law.B * (std::pow(r, law.gamma) - 1.0);
-}
-template <bool kSeven>
-double tait_sound_speed(const TaitEOS::Folded& law, double rho) {
-  const double r = rho * law.inv_rho0;
-  if constexpr (kSeven) return law.c0 * r * r * r;
-  return law.c0 * std::pow(r, 0.5 * (law.gamma - 1.0));
-}
-
 // Kick with the rates at t_n, drift, and predict v*, ρ* at t_{n+1} (p, c from ρ*).
 template <bool kSeven>
 KickResult first_kick(const KickArrays& a, double gx, double gy, double dt, const TaitEOS::Folded& law, std::size_t n) {
@@ -66,7 +53,7 @@ KickResult first_kick(const KickArrays& a, double gx, double gy, double dt, cons
     const double vhx = a.vx[i] + half * ax, vhy = a.vy[i] + half * ay;
     const double mvx = 0.5 * (a.vx[i] + vhx), mvy = 0.5 * (a.vy[i] + vhy);
     const double rh = a.rho[i] + half * drho;
-    const double rbar = 0.5 * (a.rho[i] + rh), de = tait_pressure<kSeven>(law, rbar) / (rbar * rbar);
+    const double rbar = 0.5 * (a.rho[i] + rh), de = law.pressure<kSeven>(rbar) / (rbar * rbar);
     dD -= m * (a.vax[i] * mvx + a.vay[i] * mvy) * half + m * de * a.ddiff[i] * half;
     dW += m * (a.wax[i] * mvx + a.way[i] * mvy) * half + m * de * a.wdrho[i] * half;
     a.vhx[i] = vhx; a.vhy[i] = vhy; a.rho_half[i] = rh;
@@ -76,8 +63,8 @@ KickResult first_kick(const KickArrays& a, double gx, double gy, double dt, cons
     a.vy[i] = vhy + half * ay;
     const double rho_pred = rh + half * drho;  // predicted ρ*(t_{n+1})
     a.rho[i] = rho_pred;
-    a.p[i] = tait_pressure<kSeven>(law, rho_pred);
-    a.c[i] = tait_sound_speed<kSeven>(law, rho_pred);
+    a.p[i] = law.pressure<kSeven>(rho_pred);
+    a.c[i] = law.sound_speed<kSeven>(rho_pred);
   }
   return {dD, dW, false};
 }
@@ -96,12 +83,12 @@ KickResult second_kick(const KickArrays& a, double gx, double gy, double dt, con
     const double vx = a.vhx[i] + half * ax, vy = a.vhy[i] + half * ay;
     const double mvx = 0.5 * (a.vhx[i] + vx), mvy = 0.5 * (a.vhy[i] + vy);
     const double rho = a.rho_half[i] + half * drho;
-    const double rbar = 0.5 * (a.rho_half[i] + rho), de = tait_pressure<kSeven>(law, rbar) / (rbar * rbar);
+    const double rbar = 0.5 * (a.rho_half[i] + rho), de = law.pressure<kSeven>(rbar) / (rbar * rbar);
     dD -= m * (a.vax[i] * mvx + a.vay[i] * mvy) * half + m * de * a.ddiff[i] * half;
     dW += m * (a.wax[i] * mvx + a.way[i] * mvy) * half + m * de * a.wdrho[i] * half;
     a.vx[i] = vx; a.vy[i] = vy; a.rho[i] = rho;
-    a.p[i] = tait_pressure<kSeven>(law, rho);
-    a.c[i] = tait_sound_speed<kSeven>(law, rho);
+    a.p[i] = law.pressure<kSeven>(rho);
+    a.c[i] = law.sound_speed<kSeven>(rho);
     // x − x is 0 for a finite x and NaN otherwise: one test for every field, no branch.
     const double all = vx + vy + rho + a.x[i] + a.y[i];
     bad += ((all - all) != 0.0 || rho <= 0.0) ? 1.0 : 0.0;

@@ -33,19 +33,22 @@ struct TaitEOS {
   double density(double p) const { return rho0 * std::pow(p / B() + 1.0, 1.0 / gamma); }
 
   // The same pressure and sound speed with the constants folded once (B, 1/ρ0), for the
-  // integrator's per-particle loops: no division, and no pow() for γ = 7, so they vectorise. They
-  // agree with pressure() and sound_speed() to a few ulp (ρ·(1/ρ0) for ρ/ρ0).
+  // integrator's per-particle loops: no division, and for γ = 7 (kSeven, chosen once per loop by
+  // `seven`) no pow(), so the loops vectorise. They agree with pressure() and sound_speed() to a
+  // few ulp (ρ·(1/ρ0) for ρ/ρ0).
   struct Folded {
     double B, inv_rho0, c0, gamma;
     bool seven;
+    template <bool kSeven>
     double pressure(double rho) const {
       const double r = rho * inv_rho0;
-      if (seven) { const double r2 = r * r, r3 = r2 * r; return B * (r3 * r3 * r - 1.0); }
+      if constexpr (kSeven) { const double r2 = r * r, r3 = r2 * r; return B * (r3 * r3 * r - 1.0); }
       return B * (std::pow(r, gamma) - 1.0);
     }
+    template <bool kSeven>
     double sound_speed(double rho) const {
       const double r = rho * inv_rho0;
-      if (seven) return c0 * r * r * r;
+      if constexpr (kSeven) return c0 * r * r * r;
       return c0 * std::pow(r, 0.5 * (gamma - 1.0));
     }
   };
