@@ -18,6 +18,19 @@ target_link_libraries(wallbench_fixture_wrong_api PRIVATE wallbench_core)
 add_library(wallbench_fixture_no_alias MODULE fixtures/not_a_plugin.cpp)
 set_target_properties(wallbench_fixture_wrong_api wallbench_fixture_no_alias PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fixtures)
+# Plugins that segfault, throw or hang inside a stage (crash isolation of `compare`), in a folder
+# of their own: tests/fixtures/faulty_plugin.cpp.
+set(_faulty_names segfault throw hang)
+foreach(_fault 1 2 3)
+  math(EXPR _index "${_fault} - 1")
+  list(GET _faulty_names ${_index} _name)
+  add_library(wallbench_fixture_fault_${_name} MODULE fixtures/faulty_plugin.cpp)
+  target_link_libraries(wallbench_fixture_fault_${_name} PRIVATE wallbench_core)
+  target_compile_definitions(wallbench_fixture_fault_${_name} PRIVATE WALLBENCH_FAULT=${_fault})
+  set_target_properties(wallbench_fixture_fault_${_name} PROPERTIES OUTPUT_NAME wallbench_fault_${_name}
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fixtures/faulty)
+endforeach()
+
 # The weakened copy of `dynamic` for the comparison gate, in a folder of its own (it has the
 # bundled plugin's name, so it must never sit next to the other fixtures on a plugin path).
 add_library(wallbench_fixture_weakened_dynamic MODULE fixtures/weakened_dynamic_plugin.cpp)
@@ -39,7 +52,8 @@ function(wallbench_test_suite name label)
   target_link_libraries(wallbench_${name}_tests PRIVATE wallbench_core wallbench_geometry GTest::gtest GTest::gtest_main)
   target_compile_definitions(wallbench_${name}_tests PRIVATE ${WALLBENCH_TEST_DEFINITIONS})
   target_include_directories(wallbench_${name}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
-  add_dependencies(wallbench_${name}_tests wallbench wallbench_fixture_wrong_api wallbench_fixture_no_alias)
+  add_dependencies(wallbench_${name}_tests wallbench wallbench_fixture_wrong_api wallbench_fixture_no_alias
+                   wallbench_fixture_fault_segfault wallbench_fixture_fault_throw wallbench_fixture_fault_hang)
   gtest_discover_tests(wallbench_${name}_tests PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()
 

@@ -3,6 +3,8 @@
 // timeout, Ctrl-C and the resolution study. The runs are tiny (dx = 0.1 m, 0.05 s of dam break).
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <cmath>
 #include <cstdio>
 
@@ -473,6 +475,35 @@ TEST(Compare, TimedOutCaseIsReportedAndTheComparisonCompletes) {
   const std::string md = slurp(out / "comparison.md");
   EXPECT_NE(md.find("| timeout |"), std::string::npos) << md;
   EXPECT_EQ(count_lines(slurp(out / "comparison.csv")), rows.size() + 1);
+}
+
+TEST(Compare, APluginThatSegfaultsThrowsOrHangsIsOneRowAndTheOthersComplete) {
+  // tests/fixtures/faulty_plugin.cpp: `dynamic` under three names whose wall-advance stage fails
+  // from the third step on. Each is a child process, so each fault is that plugin's row only.
+  const fs::path dir = scratch("faulty");
+  const fs::path out = dir / "out";
+  const Result r = wallbench({"compare", kDamBreak.string(), "--boundaries", "dynamic,fault_segfault,fault_throw,fault_hang",
+                              "--plugin-path", (fs::path(WALLBENCH_FIXTURE_DIR) / "faulty").string(), "--out", out.string(),
+                              "--no-plots", "--set", "resolution.dx=0.1", "--set", "time.end=0.3", "--case-timeout", "10"},
+                             dir);
+  EXPECT_EQ(r.code, 0) << "no baseline: failed rows are reported, not an error\n" << r.err;
+  const json rows = json::parse(slurp(out / "comparison.json"));
+  ASSERT_EQ(rows.size(), 4u) << rows.dump(1);
+  std::map<std::string, json> by_name;
+  for (const auto& row : rows) by_name[row.at("boundary").get<std::string>()] = row;
+  EXPECT_EQ(by_name["dynamic"].at("status"), "ok") << by_name["dynamic"].dump();
+  EXPECT_EQ(by_name["fault_segfault"].at("status"), "crashed") << by_name["fault_segfault"].dump();
+  EXPECT_EQ(by_name["fault_throw"].at("status"), "failed") << by_name["fault_throw"].dump();
+  EXPECT_NE(by_name["fault_throw"].dump().find("the wall-advance stage threw"), std::string::npos) << by_name["fault_throw"].dump();
+  EXPECT_EQ(by_name["fault_hang"].at("status"), "timeout") << by_name["fault_hang"].dump();
+  // Each failed row says what happened (the driver's note: the signal, the error, the timeout).
+  EXPECT_NE(by_name["fault_segfault"]["driver"]["note"].get<std::string>().find("signal 11"), std::string::npos) << by_name["fault_segfault"].dump();
+  EXPECT_NE(by_name["fault_hang"]["driver"]["note"].get<std::string>().find("--case-timeout"), std::string::npos) << by_name["fault_hang"].dump();
+  // The tables are complete: one line per row, the ok row's figures present.
+  EXPECT_EQ(count_lines(slurp(out / "comparison.csv")), rows.size() + 1);
+  const std::string md = slurp(out / "comparison.md");
+  for (const char* status : {"| ok |", "| crashed |", "| failed |", "| timeout |"}) EXPECT_NE(md.find(status), std::string::npos) << status << "\n" << md;
+  EXPECT_TRUE(by_name["dynamic"].contains("penetration")) << by_name["dynamic"].dump();
 }
 
 TEST(Compare, InterruptStopsChildrenAndKeepsTheTables) {
