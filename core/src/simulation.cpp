@@ -40,6 +40,25 @@ struct KickArrays {
 };
 struct KickResult { double dissipated = 0, wall_work = 0; bool bad = false; };
 
+// One half-kick of particle i from (v0, ρ0) with the rates in `a`: the new v and ρ, the total
+// acceleration and density rate, and the D and W it books (docs/core.md, "The energy ledger"),
+// with v̄ and ρ̄ the means over the half-kick.
+struct HalfKick { double vx, vy, rho, ax, ay, drho, dissipated, wall_work; };
+template <bool kSeven>
+inline HalfKick half_kick(const KickArrays& a, std::size_t i, double v0x, double v0y, double rho0, double gx, double gy,
+                          double half, const TaitEOS::Folded& law) {
+  const double m = a.mass[i];
+  const double ax = a.ax[i] + a.vax[i] + a.wax[i] + gx, ay = a.ay[i] + a.vay[i] + a.way[i] + gy;
+  const double drho = a.drho[i] + a.ddiff[i] + a.wdrho[i];
+  const double vx = v0x + half * ax, vy = v0y + half * ay;
+  const double mvx = 0.5 * (v0x + vx), mvy = 0.5 * (v0y + vy);
+  const double rho = rho0 + half * drho;
+  const double rbar = 0.5 * (rho0 + rho), de = law.pressure<kSeven>(rbar) / (rbar * rbar);
+  const double dD = -(m * (a.vax[i] * mvx + a.vay[i] * mvy) * half + m * de * a.ddiff[i] * half);
+  const double dW = m * (a.wax[i] * mvx + a.way[i] * mvy) * half + m * de * a.wdrho[i] * half;
+  return {vx, vy, rho, ax, ay, drho, dD, dW};
+}
+
 // Kick with the rates at t_n, drift, and predict v*, ρ* at t_{n+1} (p, c from ρ*).
 template <bool kSeven>
 KickResult first_kick(const KickArrays& a, double gx, double gy, double dt, const TaitEOS::Folded& law, std::size_t n) {
@@ -47,21 +66,15 @@ KickResult first_kick(const KickArrays& a, double gx, double gy, double dt, cons
   double dD = 0, dW = 0;
 #pragma omp parallel for simd reduction(+ : dD, dW) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    const double m = a.mass[i];
-    const double ax = a.ax[i] + a.vax[i] + a.wax[i] + gx, ay = a.ay[i] + a.vay[i] + a.way[i] + gy;
-    const double drho = a.drho[i] + a.ddiff[i] + a.wdrho[i];
-    const double vhx = a.vx[i] + half * ax, vhy = a.vy[i] + half * ay;
-    const double mvx = 0.5 * (a.vx[i] + vhx), mvy = 0.5 * (a.vy[i] + vhy);
-    const double rh = a.rho[i] + half * drho;
-    const double rbar = 0.5 * (a.rho[i] + rh), de = law.pressure<kSeven>(rbar) / (rbar * rbar);
-    dD -= m * (a.vax[i] * mvx + a.vay[i] * mvy) * half + m * de * a.ddiff[i] * half;
-    dW += m * (a.wax[i] * mvx + a.way[i] * mvy) * half + m * de * a.wdrho[i] * half;
-    a.vhx[i] = vhx; a.vhy[i] = vhy; a.rho_half[i] = rh;
-    a.x[i] += dt * vhx;
-    a.y[i] += dt * vhy;
-    a.vx[i] = vhx + half * ax;   // predicted v*(t_{n+1})
-    a.vy[i] = vhy + half * ay;
-    const double rho_pred = rh + half * drho;  // predicted ρ*(t_{n+1})
+    const HalfKick k = half_kick<kSeven>(a, i, a.vx[i], a.vy[i], a.rho[i], gx, gy, half, law);
+    dD += k.dissipated;
+    dW += k.wall_work;
+    a.vhx[i] = k.vx; a.vhy[i] = k.vy; a.rho_half[i] = k.rho;
+    a.x[i] += dt * k.vx;
+    a.y[i] += dt * k.vy;
+    a.vx[i] = k.vx + half * k.ax;   // predicted v*(t_{n+1})
+    a.vy[i] = k.vy + half * k.ay;
+    const double rho_pred = k.rho + half * k.drho;  // predicted ρ*(t_{n+1})
     a.rho[i] = rho_pred;
     a.p[i] = law.pressure<kSeven>(rho_pred);
     a.c[i] = law.sound_speed<kSeven>(rho_pred);
@@ -77,21 +90,15 @@ KickResult second_kick(const KickArrays& a, double gx, double gy, double dt, con
   double bad = 0;  // a count (as a double: one lane type, so the loop vectorises)
 #pragma omp parallel for simd reduction(+ : dD, dW, bad) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    const double m = a.mass[i];
-    const double ax = a.ax[i] + a.vax[i] + a.wax[i] + gx, ay = a.ay[i] + a.vay[i] + a.way[i] + gy;
-    const double drho = a.drho[i] + a.ddiff[i] + a.wdrho[i];
-    const double vx = a.vhx[i] + half * ax, vy = a.vhy[i] + half * ay;
-    const double mvx = 0.5 * (a.vhx[i] + vx), mvy = 0.5 * (a.vhy[i] + vy);
-    const double rho = a.rho_half[i] + half * drho;
-    const double rbar = 0.5 * (a.rho_half[i] + rho), de = law.pressure<kSeven>(rbar) / (rbar * rbar);
-    dD -= m * (a.vax[i] * mvx + a.vay[i] * mvy) * half + m * de * a.ddiff[i] * half;
-    dW += m * (a.wax[i] * mvx + a.way[i] * mvy) * half + m * de * a.wdrho[i] * half;
-    a.vx[i] = vx; a.vy[i] = vy; a.rho[i] = rho;
-    a.p[i] = law.pressure<kSeven>(rho);
-    a.c[i] = law.sound_speed<kSeven>(rho);
+    const HalfKick k = half_kick<kSeven>(a, i, a.vhx[i], a.vhy[i], a.rho_half[i], gx, gy, half, law);
+    dD += k.dissipated;
+    dW += k.wall_work;
+    a.vx[i] = k.vx; a.vy[i] = k.vy; a.rho[i] = k.rho;
+    a.p[i] = law.pressure<kSeven>(k.rho);
+    a.c[i] = law.sound_speed<kSeven>(k.rho);
     // x − x is 0 for a finite x and NaN otherwise: one test for every field, no branch.
-    const double all = vx + vy + rho + a.x[i] + a.y[i];
-    bad += ((all - all) != 0.0 || rho <= 0.0) ? 1.0 : 0.0;
+    const double all = k.vx + k.vy + k.rho + a.x[i] + a.y[i];
+    bad += ((all - all) != 0.0 || k.rho <= 0.0) ? 1.0 : 0.0;
   }
   return {dD, dW, bad != 0.0};
 }
@@ -397,6 +404,17 @@ void Simulation::evaluate_rates(double time_of_state) {
   profile_.boundary += omp_get_wtime() - t3;
 }
 
+// The core's criteria for a sound speed c, speed |v|, viscous μ and acceleration |a|: the whole
+// fluid's maxima in choose_time_step, one particle's own in ids_setting_time_step.
+double Simulation::core_time_step(double c, double speed, double mu, double accel) const {
+  const auto& ph = scenario_.physics;
+  const auto& t = scenario_.time;
+  double dt = t.cfl * ph.h / (c + speed);                                                  // acoustic CFL on c + |v|
+  dt = std::min(dt, t.cfl * ph.h / (c + 1.2 * (ph.alpha * c + ph.beta * mu) + mu));         // viscous (Monaghan 1992)
+  if (accel > 0) dt = std::min(dt, t.force_factor * std::sqrt(ph.h / accel));               // force criterion
+  return dt;
+}
+
 double Simulation::choose_time_step(double* criteria_dt) const {
   const auto& ph = scenario_.physics;
   const auto& r = *rates_;
@@ -411,9 +429,7 @@ double Simulation::choose_time_step(double* criteria_dt) const {
     mumax = std::max(mumax, r.mu_max[i]);
   }
   const auto& t = scenario_.time;
-  double dt = t.cfl * ph.h / (cmax + std::sqrt(vmax2));               // acoustic CFL on c + |v|
-  dt = std::min(dt, t.cfl * ph.h / (cmax + 1.2 * (ph.alpha * cmax + ph.beta * mumax) + mumax));  // viscous (Monaghan 1992)
-  if (a2max > 0) dt = std::min(dt, t.force_factor * std::sqrt(ph.h / std::sqrt(a2max)));         // force criterion
+  double dt = core_time_step(cmax, std::sqrt(vmax2), mumax, std::sqrt(a2max));
   if (stages_ & kStageTimeStep) {
     StepContext ctx{*scenario_.container, ph, time_, dt, steps_, nullptr};
     dt = std::min(dt, boundary_->max_time_step(ctx, fluid_));
@@ -522,15 +538,11 @@ bool Simulation::advance() {
 // smallest, smallest first.
 std::vector<std::int64_t> Simulation::ids_setting_time_step(std::size_t count) const {
   const auto& ph = scenario_.physics;
-  const auto& t = scenario_.time;
   const auto& r = *rates_;
   std::vector<std::pair<double, std::int64_t>> dts(fluid_.size());
   for (std::size_t i = 0; i < fluid_.size(); ++i) {
-    const double v = std::hypot(fluid_.vx[i], fluid_.vy[i]), c = fluid_.c[i];
-    double dt = t.cfl * ph.h / (c + v);
-    dt = std::min(dt, t.cfl * ph.h / (c + 1.2 * (ph.alpha * c + ph.beta * r.mu_max[i]) + r.mu_max[i]));
     const double a = std::hypot(r.ax[i] + r.vax[i] + r.wall.ax[i] + ph.gx, r.ay[i] + r.vay[i] + r.wall.ay[i] + ph.gy);
-    if (a > 0) dt = std::min(dt, t.force_factor * std::sqrt(ph.h / a));
+    const double dt = core_time_step(fluid_.c[i], std::hypot(fluid_.vx[i], fluid_.vy[i]), r.mu_max[i], a);
     dts[i] = {std::isnan(dt) ? -1.0 : dt, fluid_.id[i]};  // NaN first: it is what broke
   }
   const std::size_t k = std::min(count, dts.size());

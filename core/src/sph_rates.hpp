@@ -67,11 +67,16 @@ struct Rates {
   }
 };
 
+// Whether the hydrostatic (Fourtakas et al. 2019) form of δ-SPH is on: it needs ρ^H per particle.
+inline bool uses_hydrostatic_delta(const Physics& ph) {
+  return ph.delta_sph > 0.0 && ph.delta_hydrostatic && ph.gravity_magnitude() > 0.0;
+}
+
 // Gathers the fluid into cell order (the order of `fgrid`, built on the current positions).
 inline void gather_cell_ordered(const Physics& ph, const FluidParticles& f, const NeighbourGrid& fgrid, CellOrdered& s) {
   const std::size_t n = f.size();
   const double gmag = ph.gravity_magnitude();
-  const bool hydro = ph.delta_sph > 0.0 && ph.delta_hydrostatic && gmag > 0.0;
+  const bool hydro = uses_hydrostatic_delta(ph);
   s.resize(n, hydro);
   const std::uint32_t* order = fgrid.order().data();
 #pragma omp parallel for schedule(static)
@@ -119,7 +124,7 @@ inline void forward_run(const K& kernel, CellOrdered& s, std::uint32_t k, std::u
     const D r2 = dx * dx + dy * dy;
     const lanes::M valid = (lane + static_cast<double>(j)) < static_cast<double>(end);
     const lanes::M inside = valid & (r2 < pc.r2max);
-    const D fr = lanes::select(valid, kernel.dw_dr_over_r_any(lanes::sqrt(r2)), zero);  // ∇_iW_ij = x_ij W′/r
+    const D fr = lanes::select(valid, kernel.dw_dr_over_r(lanes::sqrt(r2)), zero);  // ∇_iW_ij = x_ij W′/r
     const D gx = dx * fr, gy = dy * fr;
     const D dvx = vxi - load(vx + j), dvy = vyi - load(vy + j);
     const D mj = load(m + j), rhoj = load(rho + j);
@@ -244,7 +249,7 @@ template <class K>
 void compute_rates(const K& kernel, const Physics& ph, const FluidParticles& f, const NeighbourGrid& fgrid,
                    CellOrdered& s, const WallParticles* wall, const NeighbourGrid* wgrid, Rates& out) {
   const bool delta = ph.delta_sph > 0.0;
-  const bool hydro = delta && ph.delta_hydrostatic && ph.gravity_magnitude() > 0.0;
+  const bool hydro = uses_hydrostatic_delta(ph);
   if (!delta) compute_rates_impl<K, false, false>(kernel, ph, f, fgrid, s, wall, wgrid, out);
   else if (!hydro) compute_rates_impl<K, true, false>(kernel, ph, f, fgrid, s, wall, wgrid, out);
   else compute_rates_impl<K, true, true>(kernel, ph, f, fgrid, s, wall, wgrid, out);
@@ -272,7 +277,7 @@ void compute_wall_density_rate(const K& kernel, const CellOrdered& s, const Neig
       for (std::uint32_t j = begin; j < end; j += lanes::kWidth) {
         const D dx = xb - lanes::load(x + j), dy = yb - lanes::load(y + j);
         const lanes::M valid = (lane + static_cast<double>(j)) < static_cast<double>(end);
-        const D fr = lanes::select(valid, kernel.dw_dr_over_r_any(lanes::sqrt(dx * dx + dy * dy)), D{});
+        const D fr = lanes::select(valid, kernel.dw_dr_over_r(lanes::sqrt(dx * dx + dy * dy)), D{});
         run += lanes::load(m + j) * ((vxb - lanes::load(vx + j)) * dx * fr + (vyb - lanes::load(vy + j)) * dy * fr);
       }
       drho += lanes::sum(run);

@@ -30,18 +30,11 @@ struct CubicSplineKernel {
     if (q < 2.0) { const double t = 2.0 - q; return -norm * inv_h * 0.5 * t * t; }
     return 0.0;
   }
-  // W′(r)/r, the factor of ∇_iW_ij = x_ij W′/r, without a division in the inner branch.
-  double dw_dr_over_r(double r) const {
-    const double q = r * inv_h;
-    if (q < 1.0) return norm * inv_h * inv_h * (-2.0 + 1.5 * q);
-    if (q < 2.0) { const double t = 2.0 - q; return -norm * inv_h * inv_h * 0.5 * t * t / q; }
-    return 0.0;
-  }
-  // The same W′(r)/r for any r ≥ 0 without a branch (selects only, zero beyond the support), for a
-  // double or four lanes (lanes.hpp): the vectorised pair loops also visit candidates outside the
-  // support.
+  // W′(r)/r, the factor of ∇_iW_ij = x_ij W′/r, for any r ≥ 0 (zero beyond the support), with
+  // selects instead of branches, for a double or a group of lanes (lanes.hpp): the vectorised pair
+  // loops also visit candidates outside the support.
   template <class T>
-  T dw_dr_over_r_any(T r) const {
+  T dw_dr_over_r(T r) const {
     const T q = r * inv_h;
     const double k = norm * inv_h * inv_h;
     const T inner = k * (-2.0 + 1.5 * q);
@@ -67,17 +60,11 @@ struct WendlandC2Kernel {
     const double t = 1.0 - 0.5 * q;
     return norm * inv_h * (-5.0 * q) * t * t * t;  // d/dq[(1−q/2)⁴(2q+1)] = −5q(1−q/2)³
   }
-  // W′(r)/r = −5 norm/h² (1 − q/2)³: no division at all.
-  double dw_dr_over_r(double r) const {
-    const double q = r * inv_h;
-    if (q >= 2.0) return 0.0;
-    const double t = 1.0 - 0.5 * q;
-    return -5.0 * norm * inv_h * inv_h * t * t * t;
-  }
-  // The same W′(r)/r for any r ≥ 0 without a branch (zero beyond the support), for a double or
-  // four lanes (lanes.hpp): the vectorised pair loops also visit candidates outside the support.
+  // W′(r)/r = −5 norm/h² (1 − q/2)³ for any r ≥ 0 (zero beyond the support): no division and no
+  // branch, for a double or a group of lanes (lanes.hpp): the vectorised pair loops also visit
+  // candidates outside the support.
   template <class T>
-  T dw_dr_over_r_any(T r) const {
+  T dw_dr_over_r(T r) const {
     const T t = lanes::max(1.0 - 0.5 * (r * inv_h), 0.0);
     return -5.0 * norm * inv_h * inv_h * t * t * t;
   }

@@ -119,6 +119,7 @@ class Simulation {
   void place_fluid();
   void evaluate_rates(double time_of_state);
   double choose_time_step(double* criteria_dt = nullptr) const;  // criteria_dt: before the end-time clip
+  double core_time_step(double c, double speed, double mu, double accel) const;
   // Half the kernel support: a particle's candidates are 5×5 cells (25 h²) instead of 3×3 of the
   // support (36 h²), 30 % fewer pairs tested for ~13 h² of support (docs/performance.md).
   double fluid_cell_size() const { return 0.5 * scenario_.physics.kernel.support(); }
