@@ -3,11 +3,17 @@
 //   wallbench run SCENARIO.json --boundary NAME [--out DIR] [--set key.path=value ...] [--threads N]
 //   wallbench compare SCENARIO.json [...]           (experiments/driver)
 // Exit codes: 0 ok, 1 baseline check failed, 2 bad input, 3 run diverged, 4 run failed.
+#include <signal.h>
+#include <sys/prctl.h>
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
+#include <cstdlib>
 #include <cstdio>
 #include <iostream>
 
 #include "wallbench/driver/compare.hpp"
+#include "wallbench/driver/scheduler.hpp"
 #include "wallbench/errors.hpp"
 #include "wallbench/host/plugin_host.hpp"
 #include "wallbench/run_case.hpp"
@@ -42,6 +48,14 @@ int list_plugins(bool as_json, const std::vector<std::string>& paths) {
 
 }  // namespace
 
+// A run started by `compare` ends when the driver does, however the driver ended.
+static void die_with_the_driver() {
+  const char* driver = std::getenv(wallbench::driver::kDriverPidVariable);
+  if (!driver) return;
+  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (std::to_string(::getppid()) != driver) std::_Exit(wallbench::kExitFailed);  // it died before the prctl
+}
+
 int main(int argc, char** argv) {
   CLI::App app{"wallbench — a testbed for SPH wall boundary treatments"};
   app.require_subcommand(1);
@@ -65,10 +79,13 @@ int main(int argc, char** argv) {
   run->add_option("--set", opt.overrides, "override a scenario key: key.path=value")->take_all();
   run->add_option("--threads", opt.threads, "OpenMP threads (default: all cores)");
   run->add_option("--plugin-path", run_plugin_paths, "extra folder to search for plugins")->take_all();
-  run->add_option("--resume", resume, "resume from a checkpoint.json");
+  run->add_option("--resume", resume, "continue from a checkpoint file, or the newest checkpoint of a run folder");
+  run->add_option("--max-particle-steps", opt.max_particle_steps,
+                  "refuse (exit 2) a scenario estimated to need more particle-steps than this");
   run->add_flag("--quiet,-q", opt.quiet, "no progress line");
   run->add_flag("--no-vtk", no_vtk, "do not write particles.pvd / vtk frames");
   run->callback([&] {
+    die_with_the_driver();
     opt.scenario = scenario;
     opt.out = out;
     opt.resume = resume;

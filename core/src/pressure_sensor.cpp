@@ -164,6 +164,23 @@ void SensorSampler::add(double t, double value) {
   v_prev_ = value;
 }
 
+nlohmann::json SensorSampler::state() const {
+  std::vector<double> t, v;
+  for (const auto& smp : samples_) { t.push_back(smp.t); v.push_back(smp.value); }
+  return {{"rate_hz", rate_}, {"have_prev", have_prev_}, {"t_prev", t_prev_}, {"v_prev", v_prev_}, {"window", window_},
+          {"integral", integral_}, {"covered", covered_}, {"t", t}, {"value", v}};
+}
+
+void SensorSampler::restore(const nlohmann::json& j) {
+  if (j.at("rate_hz").get<double>() != rate_) throw std::invalid_argument("SensorSampler::restore: a different sample rate");
+  have_prev_ = j.at("have_prev"); t_prev_ = j.at("t_prev"); v_prev_ = j.at("v_prev"); window_ = j.at("window");
+  integral_ = j.at("integral"); covered_ = j.at("covered");
+  const auto t = j.at("t").get<std::vector<double>>(), v = j.at("value").get<std::vector<double>>();
+  if (t.size() != v.size()) throw std::invalid_argument("SensorSampler::restore: samples and times differ in number");
+  samples_.clear();
+  for (std::size_t k = 0; k < t.size(); ++k) samples_.push_back({t[k], v[k]});
+}
+
 void SensorSampler::integrate(double ta, double va, double tb, double vb) {
   const bool finite = std::isfinite(va) && std::isfinite(vb);
   const double slope = finite ? (vb - va) / (tb - ta) : 0.0;

@@ -23,7 +23,10 @@
 #include "wallbench/host/container_support.hpp"
 #include "wallbench/host/plugin_host.hpp"
 #include "wallbench/output.hpp"
+#include "wallbench/run_estimate.hpp"
 #include "wallbench/simulation.hpp"
+#include "run_checkpoint.hpp"
+#include "run_series.hpp"
 
 #ifndef WALLBENCH_GIT_SHA
 #define WALLBENCH_GIT_SHA "unknown"
@@ -79,52 +82,6 @@ std::string hostname() {
   gethostname(buf, sizeof buf - 1);
   return buf;
 }
-
-// One row of series.csv, kept in memory too for the validation at the end.
-struct SeriesRow {
-  double t, dt, kinetic, potential, internal, dissipated, wall_work, wall_work_force, wall_work_constraint, residual, mass,
-      px, py, angular;
-  std::int64_t step, outside_now, escaped_total, crossings, crossed_particles;
-  double max_depth_over_dx, fluid_top, front_x, residual_height;
-  std::vector<double> probes;
-  double max_speed = NAN;
-  bool hydrostatic_sampled = false;
-  field_validation::HydrostaticFieldSample hydrostatic;
-};
-
-class SeriesWriter {
- public:
-  SeriesWriter(const fs::path& file, const std::vector<ProbeSpec>& probes, bool hydrostatic) : out_(file), hydrostatic_(hydrostatic) {
-    out_ << "t,step,dt,kinetic,potential,internal,dissipated,wall_work,energy_residual,mass,momentum_x,momentum_y,"
-            "angular_momentum,outside_now,escaped_total,front_x,residual_height,wall_work_force,wall_work_constraint,"
-            "crossings,crossed_particles,max_depth_over_dx,fluid_top";
-    for (const auto& p : probes) out_ << ",probe_" << p.name;
-    if (hydrostatic_)
-      out_ << ",free_surface_height,p_interior_intercept,p_interior_slope,p_intercept_rel_error,p_slope_rel_error,"
-              "wall_load_rel_error,near_wall_row_pressure,near_wall_row_anomaly";
-    out_ << '\n' << std::setprecision(12);
-  }
-  void write(const SeriesRow& r) {
-    out_ << r.t << ',' << r.step << ',' << r.dt << ',' << r.kinetic << ',' << r.potential << ',' << r.internal << ','
-         << r.dissipated << ',' << r.wall_work << ',' << r.residual << ',' << r.mass << ',' << r.px << ',' << r.py << ','
-         << r.angular << ',' << r.outside_now << ',' << r.escaped_total << ',' << r.front_x << ',' << r.residual_height << ','
-         << r.wall_work_force << ',' << r.wall_work_constraint << ',' << r.crossings << ',' << r.crossed_particles << ','
-         << r.max_depth_over_dx << ',' << r.fluid_top;
-    for (double p : r.probes) out_ << ',' << p;
-    if (hydrostatic_) {
-      const auto& h = r.hydrostatic;
-      out_ << ',' << h.free_surface_height << ',' << h.interior_intercept << ',' << h.interior_slope << ','
-           << h.intercept_rel_error << ',' << h.slope_rel_error << ',' << h.wall_load_rel_error << ','
-           << h.near_wall_row_pressure << ',' << h.near_wall_row_anomaly;
-    }
-    out_ << '\n';
-    out_.flush();  // a partial run keeps every row written so far
-  }
-
- private:
-  std::ofstream out_;
-  bool hydrostatic_;
-};
 
 // The probe's face average now (wallbench/pressure_sensor.hpp).
 double sensor_reading(const Simulation& sim, const ProbeSpec& p) {
@@ -290,6 +247,47 @@ void progress(const Simulation& sim, double wall_seconds, double end) {
   std::fflush(stderr);
 }
 
+// The run's resumable state besides the Simulation's: the series so far, the sensors' windows,
+// what the output files hold, and when the next output is due (docs/core.md "Checkpoints and resume").
+struct RunProgress {
+  std::vector<SeriesRow> rows;
+  std::vector<SensorSampler> sensors;
+  double mass0 = 0, next_series = 0, next_frame = 0, next_checkpoint = 0;
+  bool checkpoint_at_written = false;
+};
+
+json checkpoint_of(const Simulation& sim, const Scenario& scenario, const ParameterSet& params, const std::string& plugin,
+                   int threads, const RunProgress& run, const SeriesWriter& series, const VtkSeries* vtk) {
+  json rows = json::array(), sensors = json::array();
+  for (const auto& r : run.rows) rows.push_back(to_checkpoint(r));
+  for (const auto& s : run.sensors) sensors.push_back(s.state());
+  return {{"format", kRunCheckpointFormat},
+          {"scenario", scenario.resolved},
+          {"plugin", {{"name", plugin}, {"parameters", params.values()}}},
+          {"threads", threads},
+          {"simulation", sim.checkpoint()},
+          {"run", {{"rows", rows}, {"sensors", sensors}, {"mass0", run.mass0}, {"next_series", run.next_series},
+                   {"next_frame", run.next_frame}, {"next_checkpoint", run.next_checkpoint},
+                   {"checkpoint_at_written", run.checkpoint_at_written}, {"series_bytes", series.bytes()},
+                   {"vtk", vtk ? vtk->state() : json(nullptr)}}}};
+}
+
+// A checkpoint resumes only the run that wrote it: same scenario (every resolved key), plugin and
+// parameters. The first difference is named.
+void check_checkpoint_matches(const json& cp, const Scenario& scenario, const ParameterSet& params, const std::string& plugin,
+                              const fs::path& file) {
+  const auto differ = [&](const json& was, const json& now, const std::string& what) {
+    if (was == now) return;
+    const json patch = json::diff(was, now);
+    const std::string path = patch.empty() ? "" : patch[0].value("path", "");
+    throw InputError(file.string(), "was written by a run with another " + what + " (first difference at " + (path.empty() ? "/" : path) + ")",
+                     "resume with the scenario, --set overrides and --boundary the run was started with (its run.json lists them)");
+  };
+  differ(cp.at("scenario"), scenario.resolved, "scenario");
+  differ(cp.at("plugin").at("name"), json(plugin), "boundary plugin");
+  differ(cp.at("plugin").at("parameters"), params.values(), "set of plugin parameters");
+}
+
 }  // namespace
 
 int run_case(const RunOptions& opt) {
@@ -298,6 +296,9 @@ int run_case(const RunOptions& opt) {
   if (scenario.boundary_name.empty())
     throw InputError(opt.scenario.string() + ": /boundary/name", "no wall treatment chosen",
                      "set boundary.name in the scenario or pass --boundary NAME (`wallbench plugins` lists them)");
+  // Before any particle is allocated: would it fit, and within the budget?
+  const RunEstimate estimate = estimate_run(scenario);
+  check_run_budget(estimate, opt.max_particle_steps, opt.scenario.string());
   PluginHost host;
   host.discover(opt.plugin_paths, scenario.plugin_files);
   const auto plugin = host.find(scenario.boundary_name, opt.boundary.empty() ? opt.scenario.string() + ": /boundary/name" : "--boundary");
@@ -305,7 +306,23 @@ int run_case(const RunOptions& opt) {
                                                     opt.scenario.string() + ": /boundary/params");
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
   const int threads = omp_get_max_threads();
-  const fs::path out = opt.out.empty() ? fs::path("results") / scenario.name / scenario.boundary_name : opt.out;
+  json resumed;
+  fs::path resumed_file;
+  if (!opt.resume.empty()) {
+    resumed = read_run_checkpoint(opt.resume, resumed_file);
+    check_checkpoint_matches(resumed, scenario, params, plugin->info().name, resumed_file);
+    if (resumed.at("threads").get<int>() != threads)
+      std::fprintf(stderr, "wallbench: warning: the checkpoint was written with %d thread(s), this run has %d: the particle "
+                           "state continues exactly, sums over particles may differ in their last bits (docs/core.md)\n",
+                   resumed.at("threads").get<int>(), threads);
+  }
+  // A resumed run continues in the folder of its checkpoint unless told otherwise.
+  const fs::path out = !opt.out.empty()        ? opt.out
+                       : !resumed_file.empty() ? run_folder_of(resumed_file)
+                                               : fs::path("results") / scenario.name / scenario.boundary_name;
+  if (!resumed.is_null() && opt.write_vtk != !resumed.at("run").at("vtk").is_null())
+    throw InputError(resumed_file.string(), std::string("was written by a run ") + (opt.write_vtk ? "without" : "with") + " particle files",
+                     opt.write_vtk ? "add --no-vtk, as the run was started" : "drop --no-vtk, as the run was started");
 
   auto treatment = plugin->create(params);
   Simulation sim(scenario, treatment);
@@ -314,7 +331,8 @@ int run_case(const RunOptions& opt) {
     // The container the plugin declares it cannot hold, then any limit its setup finds (a fitted
     // shape that does not hold the fluid), refuse the pair before it runs.
     check_container_support(*plugin, *scenario.container, opt.scenario.string() + ": /container", host.plugins());
-    sim.initialise();  // includes the fair start (docs/core.md)
+    if (resumed.is_null()) sim.initialise();  // includes the fair start (docs/core.md)
+    else sim.initialise_for_restore();
   } catch (const UnsupportedContainer& e) {
     // The refusal is this pair's result: summary.json says so (and nothing else), so that
     // `compare` shows the row as "unsupported"; the CLI prints the message and exits 2.
@@ -326,17 +344,19 @@ int run_case(const RunOptions& opt) {
                                {"unsupported", {{"where", copy.where()}, {"what", copy.problem()}, {"fix", copy.fix()}}}}
                               .dump(2));
     throw copy;
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    // A plugin that throws in its setup or during the fair start: the run failed, and says so.
+    const std::string message = std::string("error before release (plugin setup or fair start): ") + e.what();
+    fs::create_directories(out);
+    write_file_atomically(out / "summary.json", json{{"boundary", plugin->info().name}, {"scenario", scenario.name},
+                                                     {"status", "failed"}, {"message", message}}.dump(2));
+    std::fprintf(stderr, "wallbench: run failed: %s\n", message.c_str());
+    return kExitFailed;
   }
   const double settle_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - settle_start).count();
-  if (!opt.resume.empty()) {
-    std::ifstream in(opt.resume);
-    if (!in) throw InputError(opt.resume.string(), "cannot open the checkpoint", "check the path");
-    json cp;
-    try { cp = json::parse(in); } catch (const json::exception& e) {
-      throw InputError(opt.resume.string(), std::string("is not valid JSON: ") + e.what(), "pass a checkpoint.json written by wallbench run");
-    }
-    sim.restore(cp);
-  }
+  if (!resumed.is_null()) sim.restore(resumed.at("simulation"));
 
   // Only now, with every input accepted: the paper behind the method (as DualSPHysics logs it).
   std::fprintf(stderr, "wallbench %s: scenario '%s', boundary '%s' %s (%s)\n  method: %s\n  reference: %s\n", WALLBENCH_VERSION,
@@ -345,10 +365,10 @@ int run_case(const RunOptions& opt) {
 
   fs::create_directories(out);
   fs::remove(out / "summary.json");  // a stale summary must never pass for this run's result
-  fs::remove(out / "checkpoint.json");
-  std::fprintf(stderr, "  %zu fluid particles, %zu wall particles, dx = %g m, h = %g m, c0 = %.3g m/s, kernel %s, %d thread(s) -> %s\n",
+  std::fprintf(stderr, "  %zu fluid particles, %zu wall particles, dx = %g m, h = %g m, c0 = %.3g m/s, kernel %s, %d thread(s) -> %s%s\n",
                sim.fluid().size(), sim.wall().size(), scenario.physics.dx, scenario.physics.h, scenario.physics.eos.c0,
-               scenario.physics.kernel.name().c_str(), threads, out.c_str());
+               scenario.physics.kernel.name().c_str(), threads, out.c_str(),
+               resumed.is_null() ? "" : (", resumed at t = " + std::to_string(sim.time()) + " s from " + resumed_file.string()).c_str());
 
   json manifest = {
       {"scenario_file", fs::absolute(opt.scenario).string()},
@@ -365,30 +385,52 @@ int run_case(const RunOptions& opt) {
       {"threads", threads},
       {"host", hostname()},
       {"start_time", now_iso()},
+      {"estimate", {{"fluid_particles", estimate.fluid_particles}, {"wall_particles", estimate.wall_particles},
+                    {"time_step", estimate.time_step}, {"steps", estimate.steps}, {"particle_steps", estimate.particle_steps},
+                    {"memory_mb", estimate.memory_mb}}},
       {"status", "running"}};
+  if (!resumed.is_null())
+    manifest["resumed_from"] = {{"checkpoint", fs::absolute(resumed_file).string()}, {"step", sim.steps()}, {"time", sim.time()}};
   write_file_atomically(out / "run.json", manifest.dump(2));
 
-  SeriesWriter series(out / "series.csv", scenario.probes, scenario.hydrostatic.enabled);
-  std::unique_ptr<VtkSeries> vtk = opt.write_vtk ? std::make_unique<VtkSeries>(out) : nullptr;
-  std::vector<SeriesRow> rows;
   const auto& T = scenario.time;
-  const double mass0 = sim.total_mass();
-  double next_series = sim.time(), next_frame = sim.time();
-  bool checkpoint_written = false;
-  auto record = [&]() {
-    rows.push_back(sample(sim));
-    series.write(rows.back());
-  };
+  RunProgress run;
+  std::unique_ptr<SeriesWriter> series;
+  std::unique_ptr<VtkSeries> vtk = opt.write_vtk ? std::make_unique<VtkSeries>(out) : nullptr;
+  CheckpointFolder checkpoints(out);
   // Probes are sensors: read every step and averaged over their sampling window.
-  std::vector<SensorSampler> sensors;
-  for (const auto& p : scenario.probes) sensors.emplace_back(p.sample_rate_hz);
   auto read_sensors = [&]() {
-    for (std::size_t k = 0; k < scenario.probes.size(); ++k) sensors[k].add(sim.time(), sensor_reading(sim, scenario.probes[k]));
+    for (std::size_t k = 0; k < scenario.probes.size(); ++k) run.sensors[k].add(sim.time(), sensor_reading(sim, scenario.probes[k]));
   };
-  read_sensors();
-  record();
-  next_series += T.series_interval;
-  if (vtk) { vtk->write_frame(sim.time(), sim.fluid(), sim.wall()); next_frame += T.output_interval; }
+  auto record = [&]() {
+    run.rows.push_back(sample(sim));
+    series->write(run.rows.back());
+  };
+  for (const auto& p : scenario.probes) run.sensors.emplace_back(p.sample_rate_hz);
+  if (resumed.is_null()) {
+    series = std::make_unique<SeriesWriter>(out / "series.csv", scenario.probes, scenario.hydrostatic.enabled);
+    run.mass0 = sim.total_mass();
+    run.next_series = run.next_frame = sim.time();
+    run.next_checkpoint = T.checkpoint_every;
+    read_sensors();
+    record();
+    run.next_series += T.series_interval;
+    if (vtk) { vtk->write_frame(sim.time(), sim.fluid(), sim.wall()); run.next_frame += T.output_interval; }
+  } else {
+    const json& r = resumed.at("run");
+    for (const auto& row : r.at("rows")) run.rows.push_back(series_row_from_checkpoint(row));
+    for (std::size_t k = 0; k < run.sensors.size(); ++k) run.sensors[k].restore(r.at("sensors").at(k));
+    run.mass0 = r.at("mass0"); run.next_series = r.at("next_series"); run.next_frame = r.at("next_frame");
+    run.next_checkpoint = r.at("next_checkpoint"); run.checkpoint_at_written = r.at("checkpoint_at_written");
+    series = std::make_unique<SeriesWriter>(out / "series.csv", scenario.probes, scenario.hydrostatic.enabled,
+                                            r.at("series_bytes").get<std::uint64_t>());
+    if (vtk) vtk->restore(r.at("vtk"));
+  }
+  auto write_checkpoint = [&](bool keep) {
+    checkpoints.write(sim.steps(), checkpoint_of(sim, scenario, params, plugin->info().name, threads, run, *series, vtk.get()), keep);
+  };
+  const auto& rows = run.rows;
+  const double mass0 = run.mass0;
 
   std::string status = "ok", message;
   if (sim.settle_report().diverged) {
@@ -402,6 +444,10 @@ int run_case(const RunOptions& opt) {
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   double last_progress = 0.0;
   const std::int64_t steps0 = sim.steps();
+  // Each output is due at a multiple of its interval; a step that jumps past several schedules the next one after it.
+  auto next_due = [&](double due, double interval) {
+    return due + interval * std::max(1.0, std::floor((sim.time() - due) / interval) + 1.0);
+  };
   try {
     while (status == "ok" && sim.time() < T.end * (1.0 - 1e-12) && sim.steps() < T.max_steps) {
       if (!sim.advance()) {
@@ -413,17 +459,25 @@ int run_case(const RunOptions& opt) {
         break;
       }
       read_sensors();
-      if (sim.time() >= next_series - 1e-12 || sim.time() >= T.end * (1.0 - 1e-12)) {
+      if (sim.time() >= run.next_series - 1e-12 || sim.time() >= T.end * (1.0 - 1e-12)) {
         record();
-        next_series += T.series_interval * std::max(1.0, std::floor((sim.time() - next_series) / T.series_interval) + 1.0);
+        run.next_series = next_due(run.next_series, T.series_interval);
       }
-      if (vtk && sim.time() >= next_frame - 1e-12) {
+      if (vtk && sim.time() >= run.next_frame - 1e-12) {
         vtk->write_frame(sim.time(), sim.fluid(), sim.wall());
-        next_frame += T.output_interval * std::max(1.0, std::floor((sim.time() - next_frame) / T.output_interval) + 1.0);
+        run.next_frame = next_due(run.next_frame, T.output_interval);
       }
-      if (!checkpoint_written && T.checkpoint_at > 0 && sim.time() >= T.checkpoint_at) {
-        write_file_atomically(out / "checkpoint.json", sim.checkpoint().dump());
-        checkpoint_written = true;
+      // After this step's row and frame, so that a resumed run starts with exactly the files the
+      // checkpoint describes. None at the end: the run is complete.
+      if (sim.time() < T.end * (1.0 - 1e-12)) {
+        if (!run.checkpoint_at_written && T.checkpoint_at > 0 && sim.time() >= T.checkpoint_at) {
+          run.checkpoint_at_written = true;
+          write_checkpoint(true);
+        }
+        if (T.checkpoint_every > 0 && sim.time() >= run.next_checkpoint - 1e-12) {
+          run.next_checkpoint = next_due(run.next_checkpoint, T.checkpoint_every);
+          write_checkpoint(false);
+        }
       }
       if (!opt.quiet && elapsed() - last_progress > 1.0) { last_progress = elapsed(); progress(sim, last_progress, T.end); }
     }
@@ -450,7 +504,7 @@ int run_case(const RunOptions& opt) {
         << (scenario.probes[k].sample_rate_hz > 0 ? std::to_string(scenario.probes[k].sample_rate_hz) + " Hz (box-car mean over each window)"
                                                   : std::string("every time step"))
         << "\nt,p\n" << std::setprecision(12);
-    for (const auto& smp : sensors[k].samples()) csv << smp.t << ',' << smp.value << '\n';
+    for (const auto& smp : run.sensors[k].samples()) csv << smp.t << ',' << smp.value << '\n';
     write_file_atomically(out / ("probe_" + scenario.probes[k].name + ".csv"), csv.str());
   }
 
@@ -502,7 +556,7 @@ int run_case(const RunOptions& opt) {
                  {"momentum_scale", p_scale}}},
       {"symmetric", scenario.symmetric},
       {"fair_start", fair_start(sim, rows, e0, settle_seconds)},
-      {"validation", validation(scenario, rows, sensors)},
+      {"validation", validation(scenario, rows, run.sensors)},
       {"boundary_summary", treatment->run_summary()},
       {"profile_seconds", {{"neighbours", prof.neighbours}, {"rates", prof.rates}, {"boundary", prof.boundary},
                            {"integrate", prof.integrate}, {"diagnostics", prof.diagnostics}}},

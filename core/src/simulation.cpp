@@ -180,6 +180,16 @@ void Simulation::update_eos() {
 }
 
 void Simulation::initialise() {
+  set_up();
+  if (scenario_.settle.enabled) settle();
+  if (!settle_.diverged) release();
+}
+
+// A resumed run skips the fair start: restore() overwrites everything it produced, and the
+// plugin's setup (its caches of the geometry, its wall particles) is all that must be rebuilt.
+void Simulation::initialise_for_restore() { set_up(); }
+
+void Simulation::set_up() {
   place_fluid();
   const std::size_t n = fluid_.size();
   update_eos();
@@ -195,8 +205,6 @@ void Simulation::initialise() {
   escaped_.assign(n, 0);
   crossed_.assign(n, 0);
   sort_by_cell();
-  if (scenario_.settle.enabled) settle();
-  if (!settle_.diverged) release();
 }
 
 // Clocks, counters, series and ledger start here: the state is evaluated afresh (the plugin's wall
@@ -676,10 +684,12 @@ void unpack_rates(const nlohmann::json& j, Rates& r) {
 
 nlohmann::json Simulation::checkpoint() const {
   nlohmann::json j;
-  j["format"] = "wallbench-checkpoint-2";
+  j["format"] = "wallbench-checkpoint-3";
   j["time"] = time_; j["dt"] = dt_; j["steps"] = steps_; j["dt_first"] = dt_first_;
+  // p and c as the last evaluation left them (from the predicted density), not as the EOS gives
+  // them from ρ now: the next time step reads c, so only these continue bit-identically.
   j["fluid"] = {{"x", fluid_.x}, {"y", fluid_.y}, {"vx", fluid_.vx}, {"vy", fluid_.vy}, {"rho", fluid_.rho},
-                {"mass", fluid_.mass}, {"id", fluid_.id}};
+                {"p", fluid_.p}, {"c", fluid_.c}, {"mass", fluid_.mass}, {"id", fluid_.id}};
   j["wall"] = {{"x", wall_.x}, {"y", wall_.y}, {"vx", wall_.vx}, {"vy", wall_.vy}, {"rho", wall_.rho}, {"p", wall_.p},
                {"c", wall_.c}, {"mass", wall_.mass}, {"nx", wall_.nx}, {"ny", wall_.ny}, {"drho", wall_.drho},
                {"layer", wall_.layer}, {"source", wall_.source}};
@@ -705,16 +715,15 @@ nlohmann::json Simulation::checkpoint() const {
 }
 
 void Simulation::restore(const nlohmann::json& j) {
-  if (j.value("format", "") != "wallbench-checkpoint-2")
+  if (j.value("format", "") != "wallbench-checkpoint-3")
     throw InputError("checkpoint", "is not a wallbench checkpoint (format " + j.value("format", std::string("?")) + ")",
                      "pass a checkpoint.json written by `wallbench run`");
   time_ = j.at("time"); dt_ = j.at("dt"); steps_ = j.at("steps"); dt_first_ = j.value("dt_first", 0.0);
   const auto& f = j.at("fluid");
   f.at("x").get_to(fluid_.x); f.at("y").get_to(fluid_.y); f.at("vx").get_to(fluid_.vx); f.at("vy").get_to(fluid_.vy);
   f.at("rho").get_to(fluid_.rho); f.at("mass").get_to(fluid_.mass); f.at("id").get_to(fluid_.id);
+  f.at("p").get_to(fluid_.p); f.at("c").get_to(fluid_.c);
   const std::size_t n = fluid_.x.size();
-  fluid_.p.resize(n); fluid_.c.resize(n);
-  update_eos();
   const auto& w = j.at("wall");
   w.at("x").get_to(wall_.x); w.at("y").get_to(wall_.y); w.at("vx").get_to(wall_.vx); w.at("vy").get_to(wall_.vy);
   w.at("rho").get_to(wall_.rho); w.at("p").get_to(wall_.p); w.at("c").get_to(wall_.c); w.at("mass").get_to(wall_.mass);

@@ -66,6 +66,24 @@ void VtkSeries::write_frame(double time, const FluidParticles& f, const WallPart
   write_pvd();
 }
 
+nlohmann::json VtkSeries::state() const {
+  nlohmann::json entries = nlohmann::json::array();
+  for (const auto& [t, entry] : entries_) entries.push_back({t, entry});
+  return {{"frames", frames_}, {"entries", entries}};
+}
+
+void VtkSeries::restore(const nlohmann::json& j) {
+  frames_ = j.at("frames");
+  entries_.clear();
+  for (const auto& e : j.at("entries")) entries_.emplace_back(e.at(0).get<double>(), e.at(1).get<std::string>());
+  for (const auto& file : fs::directory_iterator(dir_ / "vtk")) {
+    int index = -1;
+    char part[8];
+    if (std::sscanf(file.path().filename().c_str(), "%7[a-z]_%d.vtu", part, &index) == 2 && index >= frames_) fs::remove(file.path());
+  }
+  write_pvd();
+}
+
 void VtkSeries::write_pvd() const {
   std::ostringstream out;
   out << std::setprecision(10)

@@ -19,6 +19,10 @@ class VtkSeries {
   explicit VtkSeries(std::filesystem::path dir);
   void write_frame(double time, const FluidParticles& fluid, const WallParticles& wall);
   int frames() const { return frames_; }
+  // The frames written so far, for checkpoints. restore() lists exactly those frames in
+  // particles.pvd again and deletes any later frame files (written after the checkpoint).
+  nlohmann::json state() const;
+  void restore(const nlohmann::json& state);
 
  private:
   void write_pvd() const;

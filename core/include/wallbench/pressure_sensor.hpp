@@ -124,6 +124,10 @@ class SensorSampler {
   void add(double t, double value);
   const std::vector<SensorSample>& samples() const { return samples_; }
   double sample_rate_hz() const { return rate_; }
+  // The whole sampler state, for checkpoints: a restored sampler continues exactly (the open
+  // window's partial integral included).
+  nlohmann::json state() const;
+  void restore(const nlohmann::json& state);
 
  private:
   void integrate(double ta, double va, double tb, double vb);  // one linear piece, split at window ends

@@ -54,6 +54,9 @@ struct TimeSettings {
   std::int64_t max_steps = 50'000'000;
   int sort_every = 25;            // re-sort particle arrays by cell every this many steps
   double checkpoint_at = -1.0;    // s; write a checkpoint when reached (< 0: never)
+  // s of simulated time between periodic checkpoints (<= 0: none); the last two are kept
+  // (docs/core.md "Checkpoints and resume").
+  double checkpoint_every = 0.0;
   // A step below this fraction of the first step's dt stops the run as diverged (a collapsing step
   // is a blow-up in slow motion: without a floor the run crawls for ever).
   double dt_floor_fraction = 1e-3;

@@ -70,6 +70,9 @@ class Simulation {
   // evaluates the rates and E0 at release. If the settle diverges, settle_report().diverged is set
   // and nothing is released (the caller reports the run as diverged).
   void initialise();
+  // Places the fluid and sets up the boundary, without the fair start: for restore(), which then
+  // supplies the whole state of a checkpoint.
+  void initialise_for_restore();
   // Why the last advance() returned false: what happened, and the ids of the particles involved
   // (the non-finite ones, or those that set the collapsed time step), at most kMaxDivergenceIds.
   struct Divergence { std::string reason; std::vector<std::int64_t> particle_ids; };
@@ -116,6 +119,7 @@ class Simulation {
   void restore(const nlohmann::json& state);
 
  private:
+  void set_up();  // fluid placed, boundary set up, arrays sized: what both initialisations share
   void place_fluid();
   void evaluate_rates(double time_of_state);
   double choose_time_step(double* criteria_dt = nullptr) const;  // criteria_dt: before the end-time clip

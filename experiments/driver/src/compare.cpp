@@ -51,8 +51,95 @@ struct Options {
   std::vector<std::string> plugin_paths;
   int threads_per_case = 0;
   bool no_plots = false;
+  std::string resume;        // DIR of a compare to pick up (its study.json says what it was)
+  double max_particle_steps = 0;
   std::string command_line;  // for the baseline's "command"
 };
+
+// DIR/study.json: what a compare was asked, so that `compare --resume DIR` rebuilds the same cases.
+constexpr const char* kStudyFormat = "wallbench-compare-study-1";
+json study_of(const Options& o) {
+  return {{"format", kStudyFormat}, {"scenario", fs::absolute(o.scenario).string()}, {"boundaries", o.boundaries},
+          {"sets", o.sets}, {"refine", o.refine}, {"plugin_paths", o.plugin_paths}, {"case_timeout", o.case_timeout},
+          {"threads_per_case", o.threads_per_case}, {"jobs", o.jobs}, {"max_particle_steps", o.max_particle_steps},
+          {"command_line", o.command_line}};
+}
+
+// The study of DIR with what may change on resuming (how many at a time, how long, the gate) from
+// the command line; what defines the cases (scenario, --set, --boundaries, --refine) may not.
+Options resumed_options(const Options& given) {
+  const fs::path file = fs::path(given.resume) / "study.json";
+  std::ifstream in(file);
+  if (!in) throw InputError(file.string(), "not found", "pass the --out folder of an earlier `wallbench compare` (it writes study.json)");
+  json j;
+  try {
+    j = json::parse(in);
+  } catch (const std::exception& e) {
+    throw InputError(file.string(), std::string("is not valid JSON: ") + e.what(), "pass the --out folder of an earlier compare");
+  }
+  if (j.value("format", "") != kStudyFormat) throw InputError(file.string(), "is not a compare study file", "pass the --out folder of an earlier compare");
+  if (!given.scenario.empty() || !given.sets.empty() || !given.boundaries.empty() || given.refine != 0 || !given.out.empty())
+    throw InputError("--resume " + given.resume, "continues the study as it was defined; a scenario, --set, --boundaries, --refine or --out cannot be given with it",
+                     "drop them (study.json holds them), or start a new compare in another folder");
+  Options o = given;
+  try {
+    o.scenario = j.at("scenario");
+    o.boundaries = j.at("boundaries").get<std::vector<std::string>>();
+    o.sets = j.at("sets").get<std::vector<std::string>>();
+    o.refine = j.at("refine");
+    o.plugin_paths = j.at("plugin_paths").get<std::vector<std::string>>();
+    if (given.case_timeout <= 0) o.case_timeout = j.at("case_timeout");
+    if (given.threads_per_case <= 0) o.threads_per_case = j.at("threads_per_case");
+    if (given.jobs <= 0) o.jobs = j.at("jobs");
+    if (given.max_particle_steps <= 0) o.max_particle_steps = j.value("max_particle_steps", 0.0);
+    o.command_line = j.at("command_line");
+  } catch (const json::exception& e) {
+    throw InputError(file.string(), std::string("is incomplete: ") + e.what(), "start a new compare");
+  }
+  o.out = given.resume;
+  return o;
+}
+
+// DIR/<case>/case.json: the driver's verdict on a case, written as soon as it finishes, so a
+// study killed later still knows which of its cases are done.
+void write_case_record(const CaseResult& r) {
+  const json j = {{"status", r.status}, {"exit_code", r.exit_code}, {"signal", r.signal}, {"elapsed_s", r.elapsed_s}, {"note", r.note}};
+  std::ofstream(r.spec.out_dir / "case.json.tmp") << j.dump(2);
+  std::error_code ec;
+  fs::rename(r.spec.out_dir / "case.json.tmp", r.spec.out_dir / "case.json", ec);
+}
+
+// A case of a resumed study is done when its record says so and its summary is still there.
+// Interrupted and timed-out cases run again (continuing from their checkpoints when they have
+// any: a longer --case-timeout then finishes them); ok, diverged, failed, crashed and
+// unsupported are results, and would repeat.
+bool reuse_finished_case(CaseResult& r) {
+  std::ifstream in(r.spec.out_dir / "case.json");
+  if (!in) return false;
+  try {
+    const json j = json::parse(in);
+    r.status = j.at("status");
+    r.exit_code = j.at("exit_code");
+    r.signal = j.at("signal");
+    r.elapsed_s = j.at("elapsed_s");
+    r.note = j.at("note");
+  } catch (const std::exception&) {
+    return false;
+  }
+  if (r.status == "interrupted" || r.status == "timeout") return false;
+  std::ifstream sin(r.spec.out_dir / "summary.json");
+  if (sin) {
+    try { r.summary = json::parse(sin); } catch (const std::exception&) { r.summary = nullptr; }
+  }
+  return !r.summary.is_null() || r.status == "crashed" || r.status == "failed";
+}
+
+bool has_checkpoint(const fs::path& run_dir) {
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(run_dir / "checkpoints", ec))
+    if (e.path().extension() == ".cbor") return true;
+  return false;
+}
 
 int available_cpus() {
   cpu_set_t set;
@@ -293,6 +380,7 @@ int run_compare(const Options& o) {
       c.run_args.push_back(buf);
     }
     for (const auto& p : o.plugin_paths) { c.run_args.push_back("--plugin-path"); c.run_args.push_back(p); }
+    if (o.max_particle_steps > 0) { c.run_args.push_back("--max-particle-steps"); c.run_args.push_back(format_number(o.max_particle_steps, 17)); }
     cases.push_back(c);
   };
   for (const auto& b : selected) add_case(b, 0, dx, out_dir / b);
@@ -316,6 +404,28 @@ int run_compare(const Options& o) {
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (ec) throw InputError(out_dir.string(), "cannot create the output folder: " + ec.message(), "choose another --out");
+  {
+    std::ofstream(out_dir / "study.json.tmp") << study_of(o).dump(2);
+    fs::rename(out_dir / "study.json.tmp", out_dir / "study.json", ec);
+  }
+  // Resuming: the finished cases keep their rows; the others run again, from their checkpoints.
+  std::vector<CaseResult> reused(cases.size());
+  std::vector<CaseSpec> pending;
+  std::vector<std::size_t> pending_index;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    reused[i].spec = cases[i];
+    if (!o.resume.empty() && reuse_finished_case(reused[i])) continue;
+    if (!o.resume.empty() && has_checkpoint(cases[i].out_dir)) {
+      cases[i].resume = true;
+      cases[i].run_args.push_back("--resume");
+      cases[i].run_args.push_back(cases[i].out_dir.string());
+    }
+    pending.push_back(cases[i]);
+    pending_index.push_back(i);
+  }
+  if (!o.resume.empty())
+    std::cerr << "wallbench compare: resuming " << o.out << ": " << cases.size() - pending.size() << " case(s) finished, "
+              << pending.size() << " to run\n";
 
   std::cerr << "wallbench compare: " << name << " under " << selected.size() << " plugin(s) (" << join(selected, ", ")
             << "), " << cases.size() << " case(s), " << jobs << " at a time x " << threads << " thread(s); output "
@@ -327,13 +437,16 @@ int run_compare(const Options& o) {
   {
     StopSignalGuard guard;
     LocalProcessScheduler scheduler(exe, jobs);
-    results = scheduler.run(cases, [&](const CaseResult& r, std::size_t done, std::size_t total) {
+    const auto ran = scheduler.run(pending, [&](const CaseResult& r, std::size_t done, std::size_t total) {
+      write_case_record(r);
       std::cerr << "wallbench compare: [" << done << "/" << total << "] " << r.spec.boundary;
       if (r.spec.level > 0) std::cerr << " dx=" << format_number(r.spec.dx, 4);
       std::cerr << ": " << r.status << " in " << format_number(r.elapsed_s, 3) << " s";
       if (r.status != "ok") std::cerr << " — " << r.note << " (log: " << (r.spec.out_dir / "log.txt").string() << ")";
       std::cerr << "\n";
     });
+    results = reused;
+    for (std::size_t k = 0; k < ran.size(); ++k) results[pending_index[k]] = ran[k];
     stop_signal = g_stop_signal;
   }
 
@@ -425,11 +538,20 @@ void register_compare_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--threads-per-case", opts->threads_per_case,
                   "Threads per run (default: max(1, #cpus / jobs), so the machine is not oversubscribed)");
   cmd->add_flag("--no-plots", opts->no_plots, "Do not run the plot script");
+  cmd->add_option("--resume", opts->resume,
+                  "Pick up the compare in DIR: run only the cases that did not finish (from their checkpoints), "
+                  "then rebuild the tables");
+  cmd->add_option("--max-particle-steps", opts->max_particle_steps,
+                  "Passed to every run: refuse a case estimated to need more particle-steps");
   cmd->callback([opts, &exit_code, &app]() {
     try {
-      opts->command_line = "wallbench compare " + opts->scenario;
-      for (const auto& s : opts->sets) opts->command_line += " --set " + s;
-      if (!opts->boundaries.empty()) opts->command_line += " --boundaries " + join(opts->boundaries, ",");
+      if (!opts->resume.empty()) {
+        *opts = resumed_options(*opts);
+      } else {
+        opts->command_line = "wallbench compare " + opts->scenario;
+        for (const auto& s : opts->sets) opts->command_line += " --set " + s;
+        if (!opts->boundaries.empty()) opts->command_line += " --boundaries " + join(opts->boundaries, ",");
+      }
       if (opts->refine < 0) throw InputError("--refine", "must be >= 0", "");
       if (opts->jobs < 0) throw InputError("--jobs", "must be >= 0", "");
       if (opts->threads_per_case < 0) throw InputError("--threads-per-case", "must be >= 0", "");

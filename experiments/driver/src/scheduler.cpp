@@ -187,6 +187,10 @@ StopSignalGuard::~StopSignalGuard() {
 }
 
 std::vector<CaseResult> LocalProcessScheduler::run(const std::vector<CaseSpec>& cases, const ProgressFn& progress) {
+  // The children die with the driver, even a SIGKILLed one (`wallbench run` asks the kernel for
+  // it when it sees this variable): a lost job leaves no orphan writing into the folder that
+  // `compare --resume` picks up.
+  ::setenv(kDriverPidVariable, std::to_string(::getpid()).c_str(), 1);
   std::vector<CaseResult> results(cases.size());
   for (std::size_t i = 0; i < cases.size(); ++i) results[i].spec = cases[i];
   std::map<pid_t, Running> running;
@@ -209,7 +213,7 @@ std::vector<CaseResult> LocalProcessScheduler::run(const std::vector<CaseSpec>& 
   auto start = [&](std::size_t i) {
     CaseResult& r = results[i];
     std::error_code ec;
-    std::filesystem::remove_all(r.spec.out_dir, ec);  // no stale summary from an earlier compare
+    if (!r.spec.resume) std::filesystem::remove_all(r.spec.out_dir, ec);  // no stale summary from an earlier compare
     std::filesystem::create_directories(r.spec.out_dir, ec);
     const std::string log = (r.spec.out_dir / "log.txt").string();
     posix_spawn_file_actions_t fa;

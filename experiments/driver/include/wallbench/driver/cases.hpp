@@ -30,6 +30,9 @@ struct CaseSpec {
   std::vector<std::string> run_args;   // argv after the executable name, starting with "run"
   double timeout_s = 0.0;              // wall-clock limit, <= 0: none
   int threads = 1;
+  // `compare --resume`: the case continues from the checkpoints in out_dir (its run args end in
+  // --resume out_dir), so the scheduler must not clear the folder first.
+  bool resume = false;
 };
 
 struct CaseResult {

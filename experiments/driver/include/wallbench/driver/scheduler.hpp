@@ -16,6 +16,10 @@ namespace wallbench::driver {
 // The path of the running executable (readlink /proc/self/exe).
 std::string self_executable();
 
+// Set in each child's environment to the driver's pid; `wallbench run` then arranges to be killed
+// when the driver dies (prctl PR_SET_PDEATHSIG).
+inline constexpr const char* kDriverPidVariable = "WALLBENCH_DRIVER_PID";
+
 // Set by the driver's SIGINT/SIGTERM handler; 0 while running normally.
 extern volatile std::sig_atomic_t g_stop_signal;
 
