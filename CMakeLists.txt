@@ -31,8 +31,23 @@ endif()
 option(WALLBENCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(WALLBENCH_BUILD_TESTS "Build the GoogleTest suites" ON)
 if(WALLBENCH_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  # Global, so the core, geometry, every plugin, the fixtures and the tests carry the same
+  # instrumentation: a plugin is dlopen'ed into an instrumented process. -fno-sanitize-recover
+  # makes a UBSan report abort the process (by default it prints and continues, and the test passes).
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+# The libFuzzer targets (tests/fuzz; docs/testing.md), clang only. Everything in the tree gets the
+# coverage instrumentation libFuzzer steers by and the sanitizers that turn a silent memory or UB
+# error into a finding; tests/fuzz/run_scenario_fuzzer.sh builds such a tree for `make test`.
+option(WALLBENCH_FUZZ "Build the libFuzzer targets in tests/fuzz (clang; implies ASan + UBSan)" OFF)
+if(WALLBENCH_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "WALLBENCH_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+                      -fsanitize-coverage-ignorelist=${PROJECT_SOURCE_DIR}/tests/fuzz/coverage_ignorelist.txt)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
 
 include(GNUInstallDirs)
@@ -72,8 +87,6 @@ install(TARGETS wallbench_api EXPORT wallbenchTargets)
 install(DIRECTORY core/include/wallbench geometry/include/wallbench DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 # The bundled plugins' helpers (wall markers + gather loop, run-away return) for out-of-tree plugins:
 # #include "wallbench/plugins/common/run_away_reflection.hpp".
-install(FILES plugins/common/wall_markers.hpp plugins/common/run_away_reflection.hpp
-        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/wallbench/plugins/common)
 
 # ---- the architecture, one folder each ------------------------------------------------------------
 add_subdirectory(geometry)      # where the wall is (CGAL stays in here)
@@ -81,9 +94,10 @@ add_subdirectory(core)          # the fixed SPH core, the plugin API and host, t
 add_subdirectory(experiments)   # comparison driver, scenarios, baselines, plots
 
 # Every folder under plugins/ with a CMakeLists.txt is one boundary treatment.
+add_subdirectory(plugins/common)  # first: the treatments link it
 file(GLOB _plugin_dirs LIST_DIRECTORIES true ${PROJECT_SOURCE_DIR}/plugins/*)
 foreach(_dir IN LISTS _plugin_dirs)
-  if(EXISTS ${_dir}/CMakeLists.txt)
+  if(EXISTS ${_dir}/CMakeLists.txt AND NOT _dir STREQUAL "${PROJECT_SOURCE_DIR}/plugins/common")
     add_subdirectory(${_dir})
   endif()
 endforeach()
@@ -91,6 +105,9 @@ endforeach()
 if(WALLBENCH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(WALLBENCH_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # ---- install + CMake package for out-of-tree plugins -----------------------------------------------

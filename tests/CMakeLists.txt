@@ -3,7 +3,9 @@
 #   tests/fixtures/          deliberately broken plugin libraries used by the host tests
 #   tests/conformance/*.cpp  the plugin-conformance harness (every plugin found)       label: conformance
 #   tests/cli/*.cpp          end-to-end runs of the `wallbench` binary                 label: cli
+#   tests/fuzz/              libFuzzer over the scenario reader, in a clang tree       label: fuzz
 find_package(GTest REQUIRED)
+get_property(WALLBENCH_PLUGIN_OBJECT_LIBRARIES GLOBAL PROPERTY WALLBENCH_PLUGIN_OBJECT_LIBRARIES)
 include(GoogleTest)
 
 set(WALLBENCH_TEST_DEFINITIONS
@@ -15,8 +17,10 @@ set(WALLBENCH_TEST_DEFINITIONS
 # Fixture libraries for the plugin-host tests.
 add_library(wallbench_fixture_wrong_api MODULE fixtures/wrong_api_plugin.cpp)
 target_link_libraries(wallbench_fixture_wrong_api PRIVATE wallbench_core)
+add_library(wallbench_fixture_wrong_abi MODULE fixtures/wrong_abi_plugin.cpp)
+target_link_libraries(wallbench_fixture_wrong_abi PRIVATE wallbench_core)
 add_library(wallbench_fixture_no_alias MODULE fixtures/not_a_plugin.cpp)
-set_target_properties(wallbench_fixture_wrong_api wallbench_fixture_no_alias PROPERTIES
+set_target_properties(wallbench_fixture_wrong_api wallbench_fixture_wrong_abi wallbench_fixture_no_alias PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fixtures)
 # Plugins that segfault, throw or hang inside a stage (crash isolation of `compare`), in a folder
 # of their own: tests/fixtures/faulty_plugin.cpp.
@@ -25,7 +29,7 @@ foreach(_fault 1 2 3)
   math(EXPR _index "${_fault} - 1")
   list(GET _faulty_names ${_index} _name)
   add_library(wallbench_fixture_fault_${_name} MODULE fixtures/faulty_plugin.cpp)
-  target_link_libraries(wallbench_fixture_fault_${_name} PRIVATE wallbench_core)
+  target_link_libraries(wallbench_fixture_fault_${_name} PRIVATE wallbench_plugin_dynamic_objects)
   target_compile_definitions(wallbench_fixture_fault_${_name} PRIVATE WALLBENCH_FAULT=${_fault})
   set_target_properties(wallbench_fixture_fault_${_name} PROPERTIES OUTPUT_NAME wallbench_fault_${_name}
     LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fixtures/faulty)
@@ -34,12 +38,12 @@ endforeach()
 # The weakened copy of `dynamic` for the comparison gate, in a folder of its own (it has the
 # bundled plugin's name, so it must never sit next to the other fixtures on a plugin path).
 add_library(wallbench_fixture_weakened_dynamic MODULE fixtures/weakened_dynamic_plugin.cpp)
-target_link_libraries(wallbench_fixture_weakened_dynamic PRIVATE wallbench_core)
+target_link_libraries(wallbench_fixture_weakened_dynamic PRIVATE wallbench_plugin_dynamic_objects)
 set_target_properties(wallbench_fixture_weakened_dynamic PROPERTIES OUTPUT_NAME wallbench_dynamic
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/weakened)
 # A copy of `dynamic` that injects energy no stage reports (the energy-ledger gate test), likewise alone.
 add_library(wallbench_fixture_unreported_energy MODULE fixtures/unreported_energy_plugin.cpp)
-target_link_libraries(wallbench_fixture_unreported_energy PRIVATE wallbench_core)
+target_link_libraries(wallbench_fixture_unreported_energy PRIVATE wallbench_plugin_dynamic_objects)
 set_target_properties(wallbench_fixture_unreported_energy PROPERTIES OUTPUT_NAME wallbench_dynamic
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/unreported_energy)
 
@@ -50,9 +54,12 @@ function(wallbench_test_suite name label)
   endif()
   add_executable(wallbench_${name}_tests ${sources})
   target_link_libraries(wallbench_${name}_tests PRIVATE wallbench_core wallbench_geometry GTest::gtest GTest::gtest_main)
+  if(name STREQUAL "unit")  # the plugins' own unit tests reach their implementation, not their library
+    target_link_libraries(wallbench_${name}_tests PRIVATE ${WALLBENCH_PLUGIN_OBJECT_LIBRARIES})
+  endif()
   target_compile_definitions(wallbench_${name}_tests PRIVATE ${WALLBENCH_TEST_DEFINITIONS})
   target_include_directories(wallbench_${name}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
-  add_dependencies(wallbench_${name}_tests wallbench wallbench_fixture_wrong_api wallbench_fixture_no_alias
+  add_dependencies(wallbench_${name}_tests wallbench wallbench_fixture_wrong_api wallbench_fixture_wrong_abi wallbench_fixture_no_alias
                    wallbench_fixture_fault_segfault wallbench_fixture_fault_throw wallbench_fixture_fault_hang)
   gtest_discover_tests(wallbench_${name}_tests PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()
@@ -65,6 +72,14 @@ wallbench_test_suite(cli cli)
 add_test(NAME install.out_of_tree_plugin
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/test_out_of_tree_plugin.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(install.out_of_tree_plugin PROPERTIES LABELS install TIMEOUT 600)
+
+# The scenario fuzzer (tests/fuzz; docs/testing.md): libFuzzer cannot link into this tree when it is
+# built by GCC, so the script configures a clang tree of its own under the build folder, builds only
+# the fuzzer and what it links, and fuzzes load_scenario for 60 s (exit 77, shown as skipped, when
+# clang is not installed). TIMEOUT covers the first, from-scratch build of that tree.
+add_test(NAME fuzz.scenario_parser
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_scenario_fuzzer.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/fuzz 60)
+set_tests_properties(fuzz.scenario_parser PROPERTIES LABELS fuzz TIMEOUT 1200 SKIP_RETURN_CODE 77)
 
 # User job 3: the CI comparison gate (experiments/driver/cmake/ComparisonGate.cmake).
 include(${PROJECT_SOURCE_DIR}/experiments/driver/cmake/ComparisonGate.cmake)
@@ -81,7 +96,8 @@ if(TARGET wallbench_conformance_tests)
     if(EXISTS ${_dir}/CMakeLists.txt)
       get_property(_targets DIRECTORY ${_dir} PROPERTY BUILDSYSTEM_TARGETS)
       foreach(_t IN LISTS _targets)
-        if(_t MATCHES "^wallbench_plugin_")
+        get_target_property(_type ${_t} TYPE)
+        if(_t MATCHES "^wallbench_plugin_" AND _type STREQUAL "MODULE_LIBRARY")
           get_target_property(_out ${_t} OUTPUT_NAME)
           add_dependencies(wallbench_conformance_tests ${_t})
           set_property(TARGET wallbench_conformance_tests APPEND PROPERTY LINK_DEPENDS ${WALLBENCH_PLUGIN_OUTPUT_DIR}/lib${_out}.so)

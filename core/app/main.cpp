@@ -16,15 +16,19 @@
 #include "wallbench/driver/scheduler.hpp"
 #include "wallbench/errors.hpp"
 #include "wallbench/host/plugin_host.hpp"
+#include "wallbench/host/plugin_usage.hpp"
 #include "wallbench/run_case.hpp"
 
 namespace {
 
-int list_plugins(bool as_json, const std::vector<std::string>& paths) {
+int list_plugins(bool as_json, bool as_markdown, const std::vector<std::string>& paths) {
   wallbench::PluginHost host;
   std::vector<std::filesystem::path> folders(paths.begin(), paths.end());
   host.discover(folders, {});
-  if (as_json) {
+  if (as_markdown) {  // each plugin's Usage table, as its header carries it
+    for (const auto& p : host.plugins())
+      std::cout << "### " << p->info().name << "\n\n" << wallbench::usage_table(p->info()) << '\n';
+  } else if (as_json) {
     nlohmann::json all = nlohmann::json::array();
     for (const auto& p : host.plugins()) all.push_back(p->describe());
     std::cout << all.dump(2) << '\n';
@@ -64,9 +68,11 @@ int main(int argc, char** argv) {
   auto* plugins = app.add_subcommand("plugins", "list discovered boundary plugins");
   bool as_json = false;
   std::vector<std::string> plugin_paths;
+  bool as_markdown = false;
   plugins->add_flag("--json", as_json, "print a JSON array");
+  plugins->add_flag("--markdown", as_markdown, "print each plugin's Usage table (parameter, meaning, unit, default)");
   plugins->add_option("--plugin-path", plugin_paths, "extra folder to search for plugins")->take_all();
-  plugins->callback([&] { exit_code = list_plugins(as_json, plugin_paths); });
+  plugins->callback([&] { exit_code = list_plugins(as_json, as_markdown, plugin_paths); });
 
   auto* run = app.add_subcommand("run", "run one scenario under one boundary plugin");
   wallbench::RunOptions opt;

@@ -1,1 +1,1 @@
-wallbench_add_plugin(NAME catenary_2np SOURCES catenary_2np.cpp)
+wallbench_add_plugin(NAME catenary_2np SOURCES catenary_2np.cpp REGISTER register.cpp)

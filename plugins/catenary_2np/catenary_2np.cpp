@@ -351,5 +351,3 @@ nlohmann::json Catenary2nP::run_summary() const {
 }
 
 }  // namespace wallbench::plugins
-
-WALLBENCH_REGISTER_PLUGIN(wallbench::plugins::Catenary2nP)

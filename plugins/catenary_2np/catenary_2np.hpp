@@ -31,10 +31,10 @@ Description
        so the wall's total is m_f Γ(y) n with m_f = m_k/(m_a + m_k) = ½ (boundary particles of the
        fluid's mass). Offset: Monaghan's boundary line is put offset·dx = dx/2 behind the analytic
        curve, where dynamic puts its first layer, so the fluid's first row (dx/2 inside the curve) is
-       one spacing from it. Measured why: with the boundary line ON the curve (offset = 0) the start
-       state sits at ŷ = dx/2, deep in the 1/ŷ branch, and the wall pushed the column off the walls:
-       on the coarse dam break (fitted box, dx = 0.04, 1.5 s) the wall did +7458 J of work (E0 =
-       19652 J) and the surge-front error was 0.74 (dynamic: 0.15). With the offset the force is also
+       one spacing from it. Why: with the boundary line ON the curve (offset = 0) the start state
+       sits at ŷ = dx/2, deep in the 1/ŷ branch, and the wall pushes the column off the walls: it
+       does work on the fluid and spoils the surge front (measured: docs/plugins/catenary_2np.md).
+       With the offset the force is also
        bounded inside the well (ŷ ≥ dx/2), so a particle the constraint returns close to the curve is
        not shot back into the fluid. No force at y ≤ 0 (that is the constraint's job). The force is a
        function of position only; the core books its power as wall work.
@@ -86,30 +86,29 @@ Description
     another method. On a 2nP container alpha, beta, n are ignored and the container's own shape is used.
 
 Usage
-    | parameter      | meaning                                                          | unit  | default   |
-    |----------------|------------------------------------------------------------------|-------|-----------|
-    | alpha          | α of eq. 5.6, for the fitted well only                           | 1     | 1         |
-    | beta           | β of eq. 5.6, for the fitted well only                           | 1     | 1         |
-    | n              | n of eq. 5.6, for the fitted well only (raised if needed, above) | 1     | 36        |
-    | delta          | Δ of eq. 5.13 (marker arc spacing)                               | dx    | 1         |
-    | refill         | "mirrored" (eq. 5.13 from ξ_1 = −w to the axis, mirrored),       | -     | mirrored  |
-    |                | "published" (eq. 5.13 end to end), "exact" (chord = Δ)           |       |           |
-    | strength       | factor on Monaghan's β_M = 0.02 c² (0 = purely geometric)        | 1     | 1         |
-    | mass_factor    | m_k/(m_a + m_k) of Monaghan 2005 (boundary mass = fluid mass)    | 1     | 0.5       |
-    | offset         | Monaghan's boundary line behind the analytic wall                | dx    | 0.5       |
-    | restitution    | e, normal-velocity restitution of the confinement                | 1     | 1         |
-    | min_depth      | δ_min, least depth inside the wall of a returned particle        | dx    | 0.001     |
-    | force_cfl      | dt ≤ force_cfl √(h/a) for the wall force at returned particles   | 1     | 0.25      |
+    | parameter   | meaning                                                                                                                                                                   | unit | default  |
+    |-------------|---------------------------------------------------------------------------------------------------------------------------------------------------------------------------|------|----------|
+    | alpha       | alpha of eq. 5.6 for the well fitted to a non-2nP container (dissertation: 1)                                                                                             | 1    | 1.0      |
+    | beta        | beta of eq. 5.6 for the fitted well (dissertation: 1)                                                                                                                     | 1    | 1.0      |
+    | n           | n of eq. 5.6 for the fitted well (dissertation: 36 approximates a box); raised (x1.5 steps, reported as n_used) while the fitted well would cut through the initial fluid | 1    | 36       |
+    | delta       | Delta of eq. 5.13: arc spacing of the wall markers                                                                                                                        | dx   | 1.0      |
+    | refill      | marker recurrence: mirrored (eq. 5.13 from xi_1 = left end to the axis, mirrored; gaps <= Delta), published (eq. 5.13 end to end as printed), exact (chord = Delta)       | -    | mirrored |
+    | strength    | factor on Monaghan 2005's beta = 0.02 c^2 (0 = purely geometric condition)                                                                                                | 1    | 1.0      |
+    | mass_factor | m_k/(m_a+m_k) of Monaghan 2005 with boundary mass = fluid mass                                                                                                            | 1    | 0.5      |
+    | offset      | Monaghan's boundary line sits this far behind the analytic wall (first fluid row one spacing from it)                                                                     | dx   | 0.5      |
+    | restitution | normal-velocity restitution e of the geometric confinement (1 = specular reflection)                                                                                      | 1    | 1.0      |
+    | min_depth   | least depth inside the wall of a returned particle (strictly inside)                                                                                                      | dx   | 0.001    |
+    | force_cfl   | dt <= force_cfl sqrt(h/a) for the wall force at returned particles (Monaghan 1992)                                                                                        | 1    | 0.25     |
 
     Why "mirrored" is the default: the printed recurrence, marched end to end, takes each step with
-    the slope at its left end; on the right branch |f'| grows along the step and the gaps exceed Δ
-    (measured, max gap/Δ for Δ = 0.04, 0.02, 0.01 m on the α = β = 1, scale 1 m well: n = 36 published
-    3.06, 1.57, 1.39; n = 4 published 1.16, 1.07, 1.03; mirrored and exact 1.0000 in all six cases;
-    tests/unit/test_plugin_catenary_2np.cpp prints them, the run summary reports them). On
-    the left branch |f'| falls along the march, so the step uses the steepest slope of its interval and
-    chord ≤ arc ≤ Δ; the well is symmetric, so marching the published recurrence from the dissertation's
-    ξ_1 = left end to the axis and mirroring it is the same recurrence with every gap ≤ Δ. The exact
-    chord variant (geometry/) is the third choice.
+    the slope at its left end; on the right branch |f'| grows along the step and the gaps exceed Δ,
+    the more the steeper the flank (larger n) and the coarser Δ, while mirrored and exact keep every
+    gap ≤ Δ (tests/unit/test_plugin_catenary_2np.cpp prints the largest gap/Δ, the run summary
+    reports it; measured: docs/plugins/catenary_2np.md). On the left branch |f'| falls along the
+    march, so the step uses the steepest slope of its interval and chord ≤ arc ≤ Δ; the well is
+    symmetric, so marching the published recurrence from the dissertation's ξ_1 = left end to the
+    axis and mirroring it is the same recurrence with every gap ≤ Δ. The exact chord variant
+    (geometry/) is the third choice.
 
 Example
     "boundary": {"name": "catenary_2np", "params": {"restitution": 0.5, "strength": 1.0}}

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "../common/monaghan_2005_profile.hpp"
+#include "wallbench/plugins/common/monaghan_2005_profile.hpp"
 #include "wallbench/geometry/catenary_curve.hpp"
 #include "wallbench/geometry/point.hpp"
 

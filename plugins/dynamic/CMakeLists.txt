@@ -1,1 +1,1 @@
-wallbench_add_plugin(NAME dynamic SOURCES dynamic_boundary.cpp)
+wallbench_add_plugin(NAME dynamic SOURCES dynamic.cpp REGISTER register.cpp)

@@ -1,1 +1,1 @@
-wallbench_add_plugin(NAME ferrari SOURCES ferrari.cpp)
+wallbench_add_plugin(NAME ferrari SOURCES ferrari.cpp REGISTER register.cpp)

@@ -175,5 +175,3 @@ nlohmann::json Ferrari::run_summary() const {
 }
 
 }  // namespace wallbench::plugins
-
-WALLBENCH_REGISTER_PLUGIN(wallbench::plugins::Ferrari)

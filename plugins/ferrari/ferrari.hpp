@@ -31,23 +31,23 @@ Description
     of i form ONE row at i's mirror depth, but with spacing 2Δs (the point reflection x_w ↦ 2x_w − x_i
     doubles distances along the wall: Jacobian 2). A mirrored row at the fluid's line density 1/dx
     therefore needs ω_w = 2Δs_w/dx (weighting = "mirrored_row", default; Δs_w = half the distance to
-    the two neighbouring wall particles). Check (tests, Wendland h = 1.3dx, flat wall, i at dx/2):
-    kernel sum fluid + ghosts = 0.79 + 0.18…0.24 ≈ 0.97…1.03 against the interior 1.01, and the ghosts
-    supply 82–103 % of the normal kernel-gradient deficit Σ_j V_j ∇W_ij of the truncated lattice, which
-    is what holds a resting fluid (a constant pressure then exerts ~no net force on i). At a corner the
-    markers of both walls contribute their rows and the corner marker's ghost is Colagrossi's point-
-    reflected corner image, so nothing is counted twice. The literal reading "m_G = m_i per wall
-    particle at spacing dx" (weighting = "per_wall_particle", ω = Δs_w/dx) supplies only ≈ half the
-    deficit: measured, a 1 m hydrostatic tank (dx = 0.05) then falls through its bottom (798 of 800
-    particles escape); "one_image" (ω_w = Δs_w W(2r_iw)/Σ_w' Δs_w' W(2r_iw') over the markers of one
-    wall, normals within group_angle_deg: one ghost's mass per wall) is weaker still. Wall particles
-    whose tangent line i is behind (d = (x_i − x_w)·n_w ≤ 0) make no ghost: its mirror would lie
-    inside the fluid and push i further out.
+    the two neighbouring wall particles). With this weight the kernel sum of a first-row particle,
+    fluid plus ghosts, is close to the interior value, and the ghosts supply most or all of the normal
+    kernel-gradient deficit Σ_j V_j ∇W_ij of the truncated lattice, which is what holds a resting fluid
+    (a constant pressure then exerts ~no net force on i) (measured: docs/plugins/ferrari.md). At a
+    corner the markers of both walls contribute their rows and the corner marker's ghost is
+    Colagrossi's point-reflected corner image, so nothing is counted twice. The literal reading
+    "m_G = m_i per wall particle at spacing dx" (weighting = "per_wall_particle", ω = Δs_w/dx)
+    supplies only ≈ half the deficit, too little to hold a hydrostatic tank: the fluid falls through
+    its bottom (measured: docs/plugins/ferrari.md); "one_image" (ω_w = Δs_w W(2r_iw)/Σ_w' Δs_w'
+    W(2r_iw') over the markers of one wall, normals within group_angle_deg: one ghost's mass per
+    wall) is weaker still. Wall particles whose tangent line i is behind (d = (x_i − x_w)·n_w ≤ 0)
+    make no ghost: its mirror would lie inside the fluid and push i further out.
 
-    Known properties of the published construction (measured; tests/conformance/bounds.json):
-    - The row next to the wall reads ~20–37 % high, independent of resolution (the interior field
-      is within 1.4 % of ρ0 g η: the tank's near-wall anomaly +37 %, intercept +1.4 %, slope +0.8 %,
-      dx = 0.05, settled). The wall force that holds a resting
+    Known properties of the published construction (bounds: tests/conformance/bounds.json; measured:
+    docs/plugins/ferrari.md):
+    - The row next to the wall reads high, by a fraction independent of resolution, while the
+      interior field is close to ρ0 g η. The wall force that holds a resting
       column acts on the first row only (its ghosts are within reach, d < h) and is 2 m_i p_i/ρ_i² S per
       particle, S = Σ_G ω ∂W/∂n over its one ghost row at distance dx. Supporting the column's weight
       ρ g H dx per particle column needs p_1 = ρ g H / (2 dx³ S). For Wendland C2, h = 1.3 dx, a first-
@@ -55,11 +55,11 @@ Description
       along the wall (lattice sums over the ghost row: spacing 2Δs, ω = 2), i.e. p_1 =
       1.35 / 1.08 / 1.20 ρ g H. The deficit is the mirror rows of the deeper fluid rows, which this
       wall leaves out by construction (its contribution "depends only on the fluid particle's own
-      position", dissertation §5.1.3): a fixed fraction of the kernel, so it does not shrink with dx.
-      Measured on the old one-row figure +22.6 % (dx 0.05), +24.7 % (0.025), +22.7 % (0.02).
+      position", dissertation §5.1.3): a fixed fraction of the kernel, so it does not shrink with dx
+      (measured: docs/plugins/ferrari.md).
     - Not impermeable near d → 0. The image force on i is ∝ W′(2d) → 0 at the wall, while i's fluid
-      neighbours still push it: a particle of a 4×4 blob thrown at 2√(gH) was traced at d = 0.02 dx,
-      pushed through the bottom by five neighbours at 0.9 m/s (and it came back). The dissertation's
+      neighbours still push it, so a particle close to the wall can be pushed through it by its
+      neighbours (measured: docs/plugins/ferrari.md). The dissertation's
       summary table claims impermeability for Lennard-Jones, ghosts and the catenary, not for this
       method, and Ferrari et al. (abstract) claim freedom from pressure oscillations and from a
       time-step limit; so the harness records its escapes (promises_non_penetration = false) and
@@ -90,17 +90,15 @@ Description
     mirrored row, derived above), the literal full-mass-per-marker and the one-image rules as variants.
 
 Usage
-    | parameter            | meaning                                                         | unit | default    |
-    |----------------------|-----------------------------------------------------------------|------|------------|
-    | weighting            | "mirrored_row" (ω = 2Δs_w/dx), "per_wall_particle" (Δs_w/dx),   | -    | mirrored_  |
-    |                      | "one_image" (Σω = 1 per wall)                                    |      | row        |
-    | spacing              | arc-length spacing of the wall particles                        | dx   | 1.0        |
-    | offset               | distance of the wall particles behind the curve                 | dx   | 0.0        |
-    | artificial_viscosity | include the core's Π_iG in the ghost pair                       | bool | true       |
-    | group_angle_deg      | one_image: normals within this angle belong to one wall         | deg  | 30         |
-    | run_away             | "none" (the published wall) or "reflect" (also return a particle | -    | none       |
-    |                      | that ended a step outside; common/run_away_reflection.hpp)       |      |            |
-    | restitution          | reflect: factor on the returned depth and normal velocity        | -    | 1          |
+    | parameter            | meaning                                                                                                                                                                                                                                                                                                                       | unit | default      |
+    |----------------------|-------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------|------|--------------|
+    | weighting            | mirrored_row: ghost mass m_i*2ds_w/dx (the ghosts of i form one mirrored row at the fluid's spacing: Jacobian 2 of the point reflection); per_wall_particle: m_i*ds_w/dx (full mass per wall particle at the fluid spacing, the literal rule [UNVERIFIED]); one_image: kernel-weighted, normalised to one ghost mass per wall | -    | mirrored_row |
+    | spacing              | arc-length spacing of the wall particles (paper: the fluid spacing [UNVERIFIED])                                                                                                                                                                                                                                              | dx   | 1.0          |
+    | offset               | distance of the wall particles behind the wall curve (paper: on the solid surface)                                                                                                                                                                                                                                            | dx   | 0.0          |
+    | artificial_viscosity | include the core's Monaghan viscosity Pi_iG in the ghost pair (the ghost acts like a neighbour); false: the paper's inviscid wall                                                                                                                                                                                             | bool | true         |
+    | group_angle_deg      | one_image: wall-particle normals within this angle belong to one wall                                                                                                                                                                                                                                                         | deg  | 30.0         |
+    | run_away             | none: the published wall alone (a particle pressed against the wall by its neighbours can pass: its own image's force ~ W'(2d) -> 0); reflect: also return a particle that ended a step outside through the wall, normal velocity reversed (plugins/common/run_away_reflection.hpp)                                           | -    | none         |
+    | restitution          | run_away = reflect: factor on the returned depth and normal velocity                                                                                                                                                                                                                                                          | -    | 1.0          |
 
 Example
     "boundary": {"name": "ferrari", "params": {"weighting": "one_image"}}
@@ -113,7 +111,7 @@ Reference
 \*---------------------------------------------------------------------------------------------------*/
 #include <vector>
 
-#include "../common/run_away_reflection.hpp"
+#include "wallbench/plugins/common/run_away_reflection.hpp"
 #include "wallbench/plugin_api.hpp"
 
 namespace wallbench::plugins {

@@ -1,1 +1,1 @@
-wallbench_add_plugin(NAME ghost_tangent SOURCES ghost_tangent.cpp)
+wallbench_add_plugin(NAME ghost_tangent SOURCES ghost_tangent.cpp REGISTER register.cpp)

@@ -225,5 +225,3 @@ nlohmann::json GhostTangent::run_summary() const {
 }
 
 }  // namespace wallbench::plugins
-
-WALLBENCH_REGISTER_PLUGIN(wallbench::plugins::GhostTangent)

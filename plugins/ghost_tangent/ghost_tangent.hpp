@@ -61,9 +61,9 @@ Description
     Run-away return (run_away = "reflect", default). Images hold a particle only through its
     neighbourhood: a particle that has lost its fluid neighbours (splash, the tip of a run-up jet)
     sees only its own image at 2d, whose force ∝ W′(2d) vanishes at the wall (W′(0) = 0 for every
-    smooth kernel) and even attracts it when p < 0. Measured with run_away = "none": 5 of a 4×4 blob
-    thrown at 2√(gH) leave through the wall (traced: a droplet at d = 0.02 dx kept 0.25 m/s of
-    normal speed with its image's force gone), 22 of 5000 in the a/50 dam break. So after every step
+    smooth kernel) and even attracts it when p < 0. With run_away = "none" such particles leave
+    through the wall, keeping their normal speed once their image's force is gone (measured:
+    docs/plugins/ghost_tangent.md). So after every step
     a particle that ended it outside is returned as its own image — position mirrored about the
     tangent at the closest wall point, normal velocity reversed, tangential kept (with restitution
     e = 1 the particle takes exactly its free-slip image's state, kinetic energy unchanged) — as
@@ -71,21 +71,20 @@ Description
     ElasticBounce). The dissertation's summary table credits ghosts with preventing penetration
     ("impede penetração"); this is what keeps that promise for isolated particles. The change of
     K + Φ is booked as wall work by the core; the summary reports run_away_reflections and the
-    deepest return (run_away_max_depth_over_dx): measured 11 returns, ≤ 0.019 dx deep, in the blob
-    impact and 48, ≤ 0.011 dx, in the a/50 dam break. run_away = "none" is the pure image method.
+    deepest return (run_away_max_depth_over_dx); the returns are shallow, a small fraction of dx
+    (measured: docs/plugins/ghost_tangent.md). run_away = "none" is the pure image method.
 
 Usage
-    | parameter         | meaning                                                      | unit | default          |
-    |-------------------|--------------------------------------------------------------|------|------------------|
-    | mode              | "multiple_tangent" (Yildiz et al. 2009) or "single_tangent"   | -    | multiple_tangent |
-    | slip              | "free_slip" (v_g = v − 2(v·n)n) or "no_slip" (v_g = 2v_w − v) | -    | free_slip        |
-    | corner_treatment  | "mass_division" | "point_reflection" | "none"                | -    | mass_division    |
-    | spacing           | spacing of the boundary points along the wall                | dx   | 1.0              |
-    | group_angle_deg   | normals closer than this belong to one wall (one image)       | deg  | 30               |
-    | support_factor    | a boundary point's support radius, in units of h             | h    | 2.0              |
-    | run_away          | "reflect" (return a particle that ended a step outside as its | -    | reflect          |
-    |                   | own image) or "none" (the pure image method)                  |      |                  |
-    | restitution       | reflect: factor on the returned depth and normal velocity     | -    | 1                |
+    | parameter        | meaning                                                                                                                                                                                                                                                                 | unit | default          |
+    |------------------|-------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------|------|------------------|
+    | mode             | multiple_tangent (Yildiz et al. 2009: every boundary point mirrors the fluid in its support about its own tangent) or single_tangent (Colagrossi & Landrini 2003: tangent at the closest wall point)                                                                    | -    | multiple_tangent |
+    | slip             | free_slip: v_g = v - 2(v.n)n (normal velocity reversed, dissertation 5.1.2); no_slip: v_g = 2 v_w - v                                                                                                                                                                   | -    | free_slip        |
+    | corner_treatment | mass_division: ghosts of one particle about one wall share its mass (m/N, dissertation 5.1.2 step 3); point_reflection: corner ghost 2x_c - x (Colagrossi & Landrini 2003); none: no division (over-counts, diagnostic)                                                 | -    | mass_division    |
+    | spacing          | arc-length spacing of the boundary points                                                                                                                                                                                                                               | dx   | 1.0              |
+    | group_angle_deg  | boundary normals within this angle of a group's seed belong to the same wall (one image); = geometry's corner angle                                                                                                                                                     | deg  | 30.0             |
+    | support_factor   | support radius of a boundary point (kernel support 2h)                                                                                                                                                                                                                  | h    | 2.0              |
+    | run_away         | reflect: a particle that ended a step outside is mirrored back through the wall, normal velocity reversed (the ghost swap; sph-blitz RunAwayCheck) - an isolated particle's own image cannot stop it since W'(0) = 0; none: the pure image method (particles can leave) | -    | reflect          |
+    | restitution      | run_away = reflect: factor on the returned depth and normal velocity (1: the particle takes its image's state, energy-neutral)                                                                                                                                          | -    | 1.0              |
 
 Example
     "boundary": {"name": "ghost_tangent", "params": {"slip": "no_slip", "corner_treatment": "point_reflection"}}
@@ -101,7 +100,7 @@ Reference
 \*---------------------------------------------------------------------------------------------------*/
 #include <vector>
 
-#include "../common/run_away_reflection.hpp"
+#include "wallbench/plugins/common/run_away_reflection.hpp"
 #include "wallbench/plugin_api.hpp"
 
 namespace wallbench::plugins {

@@ -1,1 +1,1 @@
-wallbench_add_plugin(NAME lennard_jones SOURCES lennard_jones.cpp)
+wallbench_add_plugin(NAME lennard_jones SOURCES lennard_jones.cpp REGISTER register.cpp)

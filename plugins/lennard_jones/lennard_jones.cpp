@@ -66,5 +66,3 @@ nlohmann::json LennardJones::run_summary() const {
 }
 
 }  // namespace wallbench::plugins
-
-WALLBENCH_REGISTER_PLUGIN(wallbench::plugins::LennardJones)

@@ -35,11 +35,10 @@ Description
     KDK leapfrog is stable for ω dt < 2, but its energy on an oscillator is off by a relative
     (ω dt)²/4 (the shadow-energy difference), and a particle that leaves the LJ range keeps an
     error of that order of its wall-interaction energy. At the acoustic CFL step a wall-adjacent
-    particle has ω dt ≈ 0.15 at r = r0 and up to 0.36 (measured, dam break a/25): the energy
-    residual of that run is 3.4e-3 of E0, and falls to 3.4e-4 when dt halves (cfl 0.125) — it is
-    integration error, not an inconsistency. ω dt ≤ 0.1 bounds the per-encounter error by 0.25 %
-    and brings the residual to 3.4e-4 (dam break a/25, 1.5 s) for ≈ 2× the steps; factors 0.5 and
-    0.2 were measured to change nothing (the bound is then inactive or nearly so). Monaghan 1994
+    particle is stable (ω dt well below 2), but the energy residual of a dam break falls when dt is
+    reduced: it is integration error, not an inconsistency. ω dt ≤ 0.1 bounds the per-encounter
+    error by 0.25 % and lowers the residual at the cost of more steps; factors 0.5 and 0.2 leave the
+    bound inactive or nearly so (measured: docs/plugins/lennard_jones.md). Monaghan 1994
     gives no step rule for the wall force; this is a numerical-accuracy choice, not a physics
     constant, and dt_stiffness_factor = 0.5 is the pure stability guard.
 
@@ -53,24 +52,21 @@ Description
     particles a fluid particle can come to √(r0² − (dx/2)²) = 0.87 r0 of the wall line before it
     feels anything) — the known drawback that Monaghan–Kos and Monaghan 2005 fix.
 
-Measured (wallbench run --threads 1, defaults)
-    hydrostatic dx = 0.05, 3 s, settled first: escaped 0, crossings 0; interior field intercept
-      +1.4 %, slope +1.1 % of ρ0 g; the row next to the wall +35 % (near-wall anomaly); wall load
-      balances the weight to 4e-5; spurious speed 0.014 √(gH).
-    dam break dx = 0.04, 1.5 s, fair start: escaped 0, crossings 0, energy residual 3.2e-4, surge
-      front rms ΔZ 0.096 (0.050 after its best-fit shift of 0.075 T), W(0.1 s) 4e-4 E0.
-    dam break dx = 0.02, 2.0 s: escaped 0, energy residual 2.5e-4, surge front rms ΔZ 0.15.
+Measured
+    With the defaults the hydrostatic tank and the dam break lose no particle and none crosses the
+    wall; the row next to the wall reads high while the interior field is close to hydrostatic
+    (measured: docs/plugins/lennard_jones.md).
 
 Usage
-    | parameter           | meaning                                                  | unit  | default |
-    |---------------------|----------------------------------------------------------|-------|---------|
-    | D                   | strength (a velocity squared); 0 = 5·|g|·H               | m²/s² | 0       |
-    | p1                  | repulsive exponent (Monaghan 1994: 12; GPUSPH 12; 4)      | 1     | 12      |
-    | p2                  | attractive exponent (Monaghan 1994: 4; GPUSPH 6; 2)       | 1     | 4       |
-    | r0                  | cut-off distance                                         | dx    | 1       |
-    | offset              | distance of the boundary line behind the wall curve      | dx    | 0.5     |
-    | spacing             | boundary-particle spacing along the wall                 | dx    | 1       |
-    | dt_stiffness_factor | dt ≤ factor/ω_max (see above); 0 = no extra bound        | 1     | 0.1     |
+    | parameter           | meaning                                                                                                                                          | unit    | default |
+    |---------------------|--------------------------------------------------------------------------------------------------------------------------------------------------|---------|---------|
+    | D                   | strength, of the order of the largest velocity squared; 0 = 5 |g| H (Monaghan 1994 dam break)                                                    | m^2/s^2 | 0.0     |
+    | p1                  | repulsive exponent (Monaghan 1994: 12; GPUSPH: 12; SWIFT fork: 4)                                                                                | 1       | 12.0    |
+    | p2                  | attractive exponent (Monaghan 1994: 4; GPUSPH: 6; SWIFT fork: 2)                                                                                 | 1       | 4.0     |
+    | r0                  | cut-off distance (Monaghan 1994: the initial particle spacing)                                                                                   | dx      | 1.0     |
+    | offset              | distance of the boundary line behind the wall curve (0.5: first fluid row at r0, zero force at rest)                                             | dx      | 0.5     |
+    | spacing             | boundary-particle spacing along the wall                                                                                                         | dx      | 1.0     |
+    | dt_stiffness_factor | dt <= factor / omega, omega^2 = sum_b |dg/dr| (leapfrog stable below 2; 0.1 keeps its energy error (omega dt)^2/4 <= 0.25 %); 0 = no extra bound | 1       | 0.1     |
 
 Example
     "boundary": {"name": "lennard_jones", "params": {"p1": 12, "p2": 6}}
@@ -84,7 +80,7 @@ Reference
 #include <algorithm>
 #include <cmath>
 
-#include "../common/wall_markers.hpp"
+#include "wallbench/plugins/common/wall_markers.hpp"
 #include "wallbench/plugin_api.hpp"
 
 namespace wallbench::plugins {

@@ -134,5 +134,3 @@ nlohmann::json Monaghan2005::run_summary() const {
 }
 
 }  // namespace wallbench::plugins
-
-WALLBENCH_REGISTER_PLUGIN(wallbench::plugins::Monaghan2005)

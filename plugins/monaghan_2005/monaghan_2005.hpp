@@ -59,16 +59,17 @@ Description
 Measured
     The figures this treatment measures (tank at rest, dam break, impacts, the geometry family) are
     recorded with their commands as per-plugin bounds in tests/conformance/bounds.json and in the
-    README's comparison; they are not repeated here, where they would go stale.
+    README's comparison; they are not repeated here, where they would go stale
+    (docs/plugins/monaghan_2005.md).
 
 Usage
-    | parameter   | meaning                                                | unit    | default |
-    |-------------|--------------------------------------------------------|---------|---------|
-    | beta_factor | β = beta_factor · c_a² (Monaghan 2005; PySPH)          | 1       | 0.02    |
-    | mass_ratio  | boundary-particle mass m_k in units of the fluid mass  | 1       | 1       |
-    | offset      | distance of the boundary line behind the wall curve    | dx      | 0       |
-    | spacing     | boundary-particle spacing Δp along the wall            | dx      | 1       |
-    | dt_stiffness_factor | dt ≤ factor/ω_max (see "Time step"); 0 = no bound | 1     | 0.1     |
+    | parameter           | meaning                                                                                                                                                                                                                   | unit | default |
+    |---------------------|---------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------|------|---------|
+    | beta_factor         | beta = beta_factor c_a^2 (Monaghan 2005; PySPH MonaghanBoundaryForce)                                                                                                                                                     | 1    | 0.02    |
+    | mass_ratio          | boundary-particle mass m_k in units of the fluid particle mass (same mass: factor 1/2)                                                                                                                                    | 1    | 1.0     |
+    | offset              | distance of the boundary line behind the wall curve (0: on the wall)                                                                                                                                                      | dx   | 0.0     |
+    | spacing             | boundary-particle spacing dp along the wall (chi support)                                                                                                                                                                 | dx   | 1.0     |
+    | dt_stiffness_factor | dt <= factor / omega, omega^2 = sum_k m_k/(m_a+m_k) chi |dGamma/dy| (the 1/y layer of Gamma; leapfrog stable below 2, 0.1 as lennard_jones); 0 = no extra bound (then a particle can step over the 1/y layer in one step) | 1    | 0.1     |
 
 Example
     "boundary": {"name": "monaghan_2005", "params": {"beta_factor": 0.01}}
@@ -83,8 +84,8 @@ Reference
 #include <cstdint>
 #include <vector>
 
-#include "../common/wall_markers.hpp"
-#include "../common/monaghan_2005_profile.hpp"
+#include "wallbench/plugins/common/wall_markers.hpp"
+#include "wallbench/plugins/common/monaghan_2005_profile.hpp"
 #include "wallbench/plugin_api.hpp"
 
 namespace wallbench::plugins {

@@ -1,1 +1,1 @@
-wallbench_add_plugin(NAME monaghan_kos SOURCES monaghan_kos.cpp)
+wallbench_add_plugin(NAME monaghan_kos SOURCES monaghan_kos.cpp REGISTER register.cpp)

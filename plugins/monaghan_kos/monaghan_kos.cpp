@@ -88,5 +88,3 @@ nlohmann::json MonaghanKos::run_summary() const {
 }
 
 }  // namespace wallbench::plugins
-
-WALLBENCH_REGISTER_PLUGIN(wallbench::plugins::MonaghanKos)

@@ -35,7 +35,7 @@ Description
     lattice every first-row particle sits exactly at such a midpoint. So the default is the π form
     of the dissertation and the SPHysics code (the form consistent with the stated intent of the
     published method); the guide's printed 2π is the variant "published_2pi", kept so that its
-    failure can be measured (the figures below).
+    failure can be measured (measured: docs/plugins/monaghan_kos.md).
       - ε(u⊥) factor: 20 (guide eq. 2.18, default) vs 40 (monaghanBC_2D.f).
       - Not implemented from the code (not in the published form): A's extra term for separating
         motion and the (10/coef)² scaling of A, dyn_head (zero for a fixed wall anyway), the
@@ -56,31 +56,23 @@ Description
         a_WP += V_WP ν_wall (r_ab·∇_a W_ab)/(r² + η²) v_ab,  V_WP = m/ρ, η = eta_factor·h,
     summed over the BPs within the kernel support.
 
-Measured (wallbench run --threads 1)
-    hydrostatic dx = 0.05, 3 s, published_2pi: escaped 66, outside_max 38 — the bottom
-      row sits at the P = 0 midpoints and falls through; the pressure check is meaningless then.
-    hydrostatic dx = 0.05, 3 s, sphysics_pi (default), settled first: escaped 0, crossings 0;
-      interior field intercept +3.1 %, slope +4.0 % of ρ0 g; the row next to the wall +41 %
-      (near-wall anomaly; the old one-row "bottom pressure +51 %"); spurious speed 0.09 √(gH).
-    dam break dx = 0.04, 1.5 s, fair start: escaped 0, crossings 0, energy residual 1.2e-5, front
-      rms ΔZ 0.25 (0.074 after its best-fit shift of 0.22 T; 0.60 without the fair start),
-      W(0.1 s) 0.035 E0 — its settled standoff's energy (0.018 at dx = 0.02).
-    dam break dx = 0.04, 1.5 s, published_2pi: escaped 16, energy residual 1.1e-3, front rms ΔZ 0.69;
-      sphysics_pi: escaped 0, residual 2.5e-4, front rms ΔZ 0.60.
-    dam break dx = 0.02, 2.0 s, published_2pi: escaped 58, outside_max 46, residual 9.9e-4,
-      front rms ΔZ 0.51.
+Measured
+    With the default sphysics_pi profile the hydrostatic tank and the dam break lose no particle;
+    with published_2pi both lose particles: the bottom row sits at the P = 0 midpoints and falls
+    through. The row next to the wall reads high while the interior field is close to hydrostatic
+    (measured: docs/plugins/monaghan_kos.md).
 
 Usage
-    | parameter     | meaning                                                     | unit | default        |
-    |---------------|-------------------------------------------------------------|------|----------------|
-    | A_factor      | A = A_factor·c_i²/h (guide eq. 2.14)                        | 1    | 0.01           |
-    | p_profile     | "sphysics_pi" (dissertation, code) or "published_2pi" (guide)| -    | sphysics_pi    |
-    | eps_u_factor  | ε(u⊥) = factor·|u⊥|/c0 (guide 20, monaghanBC_2D.f 40)       | 1    | 20             |
-    | eps_z_min     | ε(z) floor above the still-water level (guide eq. 2.17)     | 1    | 0.02           |
-    | h_swl         | still-water level h0 above the lowest point; 0 = fall height | m    | 0              |
-    | offset        | distance of the BP line behind the wall curve               | dx   | 0              |
-    | spacing       | BP spacing Δb along the wall (SPHysics: fluid spacing)      | dx   | 1              |
-    | visc_wall     | SPHysics wall friction ν_wall; 0 = off (free slip)          | m²/s | 0              |
+    | parameter    | meaning                                                                                                                                                                                                                                         | unit  | default     |
+    |--------------|-------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------------|-------|-------------|
+    | A_factor     | A = A_factor c_i^2 / h (SPHysics guide eq. 2.14)                                                                                                                                                                                                | 1     | 0.01        |
+    | p_profile    | tangential profile: sphysics_pi = 1/2[1+cos(pi|xi|/db)], |xi| < db (dissertation 5.1.1, monaghanBC_2D.f; sums to 1 between neighbours); published_2pi = 1/2[1+cos(2 pi xi/db)], |xi| <= db/2 (SPHysics guide eq. 2.15, zero midway between BPs) | -     | sphysics_pi |
+    | eps_u_factor | eps(u_perp) = factor |u_perp|/c0 when approaching (guide eq. 2.18: 20; monaghanBC_2D.f: 40)                                                                                                                                                     | 1     | 20.0        |
+    | eps_z_min    | eps(z) above the still-water level (guide eq. 2.17)                                                                                                                                                                                             | 1     | 0.02        |
+    | h_swl        | still-water level h0 above the container's lowest point (guide eq. 2.17); 0 = the fall height H (dam break: initial column height)                                                                                                              | m     | 0.0         |
+    | offset       | distance of the BP line behind the wall curve (SPHysics: BPs on the wall)                                                                                                                                                                       | dx    | 0.0         |
+    | spacing      | BP spacing db along the wall (SPHysics: the fluid spacing)                                                                                                                                                                                      | dx    | 1.0         |
+    | visc_wall    | SPHysics wall friction nu_wall (celij_BC_Monaghan_2D.f); 0 = off, free slip as published                                                                                                                                                        | m^2/s | 0.0         |
 
 Example
     "boundary": {"name": "monaghan_kos", "params": {"p_profile": "sphysics_pi", "eps_u_factor": 40}}
@@ -97,7 +89,7 @@ Reference
 #include <cmath>
 #include <string>
 
-#include "../common/wall_markers.hpp"
+#include "wallbench/plugins/common/wall_markers.hpp"
 #include "wallbench/plugin_api.hpp"
 
 namespace wallbench::plugins {

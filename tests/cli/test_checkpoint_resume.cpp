@@ -33,9 +33,12 @@ std::string slurp(const fs::path& file) {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
-// The coarse dam break to 0.6 s with a checkpoint every 0.1 s and a frame every 0.1 s.
-std::string run_arguments(const std::string& plugin, const fs::path& out) {
-  return " run " + test::source_dir() + "/experiments/dam_break.json --boundary " + plugin + " --threads 2 --quiet --out " +
+// The coarse dam break to 0.6 s with a checkpoint every 0.1 s and a frame every 0.1 s; two threads
+// where the parallel code path must resume exactly, one where only the files matter (an
+// oversubscribed machine slows OpenMP's barriers by an order of magnitude).
+std::string run_arguments(const std::string& plugin, const fs::path& out, int threads = 1) {
+  return " run " + test::source_dir() + "/experiments/dam_break.json --boundary " + plugin + " --threads " +
+         std::to_string(threads) + " --quiet --out " +
          out.string() + " --set resolution.dx=0.05 time.end=0.6 time.output_interval=0.1 time.checkpoint_every=0.1";
 }
 
@@ -131,7 +134,7 @@ TEST_P(CheckpointResume, AResumedRunEndsByteIdenticalToTheUninterruptedOne) {
   const std::string plugin = GetParam();
   const auto dir = test::temp_dir("resume_" + plugin);
   const auto whole = dir / "whole", resumed = dir / "resumed";
-  auto r = test::run_command(test::wallbench_cli() + run_arguments(plugin, whole));
+  auto r = test::run_command(test::wallbench_cli() + run_arguments(plugin, whole, 2));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   // Five periodic checkpoints were due (0.1 … 0.5 s; none at the end): the two newest are kept.
   const auto kept = checkpoints(whole);
@@ -139,7 +142,7 @@ TEST_P(CheckpointResume, AResumedRunEndsByteIdenticalToTheUninterruptedOne) {
   // Resume a copy of the folder from the older one (t ≈ 0.4 s): its later rows and frames are redone.
   fs::copy(whole, resumed, fs::copy_options::recursive);
   fs::remove(resumed / "summary.json");
-  r = test::run_command(test::wallbench_cli() + run_arguments(plugin, resumed) + " --resume " +
+  r = test::run_command(test::wallbench_cli() + run_arguments(plugin, resumed, 2) + " --resume " +
                         (resumed / "checkpoints" / kept.front().filename()).string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto manifest = nlohmann::json::parse(slurp(resumed / "run.json"));
@@ -231,7 +234,7 @@ TEST(RunBudget, AScenarioThatCannotFitInMemoryIsRefusedBeforeAllocating) {
 TEST(CompareResume, AKilledCompareRerunsOnlyItsUnfinishedCasesAndRebuildsTheTables) {
   const auto dir = test::temp_dir("compare_resume");
   const std::string study = " compare " + test::source_dir() + "/experiments/dam_break.json --boundaries dynamic,monaghan_kos" +
-                            " --jobs 1 --threads-per-case 2 --no-plots --set resolution.dx=0.05 time.end=0.6" +
+                            " --jobs 1 --threads-per-case 1 --no-plots --set resolution.dx=0.05 time.end=0.6" +
                             " time.output_interval=0.1 time.checkpoint_every=0.1 --out ";
   auto r = test::run_command(test::wallbench_cli() + study + (dir / "whole").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;

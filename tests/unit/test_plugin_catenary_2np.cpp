@@ -13,7 +13,7 @@
 #include <cstdio>
 #include <random>
 
-#include "../../plugins/catenary_2np/catenary_wall.hpp"
+#include "catenary_2np/catenary_wall.hpp"
 #include "test_support.hpp"
 #include "wallbench/errors.hpp"
 #include "wallbench/host/plugin_host.hpp"

@@ -4,6 +4,7 @@
 
 #include "test_support.hpp"
 #include "wallbench/host/plugin_host.hpp"
+#include "wallbench/plugin_abi.hpp"
 
 using namespace wallbench;
 namespace fs = std::filesystem;
@@ -38,6 +39,15 @@ TEST(PluginHost, RefusesAWrongApiVersionBeforeCallingTheFactory) {
   EXPECT_NE(msg.find("speaks version " + std::to_string(WALLBENCH_PLUGIN_API_VERSION)), std::string::npos) << msg;
   EXPECT_NE(msg.find("rebuild"), std::string::npos) << msg;
   EXPECT_NE(msg.find("libwallbench_fixture_wrong_api.so"), std::string::npos) << msg;
+}
+
+TEST(PluginHost, RefusesALibraryBuiltWithAnotherAbiNamingBothTags) {
+  const std::string msg = message_of(fs::path(WALLBENCH_FIXTURE_DIR) / "libwallbench_fixture_wrong_abi.so");
+  wallbench::PluginAbiTag theirs = wallbench::kPluginAbiTag;
+  theirs.sizes[1] += 8;
+  EXPECT_NE(msg.find("another ABI (" + wallbench::describe(theirs) + ")"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("this wallbench has " + wallbench::describe(wallbench::kPluginAbiTag)), std::string::npos) << msg;
+  EXPECT_NE(msg.find("StepContext " + std::to_string(sizeof(wallbench::StepContext) + 8)), std::string::npos) << msg;
 }
 
 TEST(PluginHost, RefusesALibraryThatIsNotAPlugin) {

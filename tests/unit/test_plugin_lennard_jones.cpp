@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "../../plugins/lennard_jones/lennard_jones.hpp"
+#include "lennard_jones/lennard_jones.hpp"
 #include "wall_force_fixture.hpp"
 
 using namespace wallbench;

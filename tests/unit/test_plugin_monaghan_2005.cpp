@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "../../plugins/monaghan_2005/monaghan_2005.hpp"
+#include "monaghan_2005/monaghan_2005.hpp"
 #include "wall_force_fixture.hpp"
 
 using namespace wallbench;

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "../../plugins/monaghan_kos/monaghan_kos.hpp"
+#include "monaghan_kos/monaghan_kos.hpp"
 #include "wall_force_fixture.hpp"
 
 using namespace wallbench;

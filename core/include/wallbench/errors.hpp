@@ -2,11 +2,15 @@
 // Bad input is reported once, clearly: what is wrong, where (file and JSON path, or plugin), how to fix.
 // The CLI turns an InputError into that message and exit code 2.
 #include <stdexcept>
+
+#include <boost/config.hpp>
 #include <string>
 
 namespace wallbench {
 
-class InputError : public std::runtime_error {
+// Visible although plugins build with hidden visibility: a plugin throws these and the host
+// catches them by type.
+class BOOST_SYMBOL_VISIBLE InputError : public std::runtime_error {
  public:
   InputError(std::string where, std::string what, std::string how_to_fix)
       : std::runtime_error(where + ": " + what + (how_to_fix.empty() ? "" : " (fix: " + how_to_fix + ")")),
@@ -27,7 +31,7 @@ class InputError : public std::runtime_error {
 // vertex, a shape it cannot fit. Bad input for this pair (exit 2), told apart so that `compare`
 // shows the pair as "unsupported" rather than "failed". Thrown by the host's check of a plugin's
 // declared ContainerSupport, or by a plugin's setup.
-class UnsupportedContainer : public InputError {
+class BOOST_SYMBOL_VISIBLE UnsupportedContainer : public InputError {
  public:
   using InputError::InputError;
   ~UnsupportedContainer() override;

@@ -1,12 +1,9 @@
 #pragma once
 // The wall-treatment plugin API: the one interface between the fixed SPH core and a boundary
-// treatment. A plugin is a shared library exporting, through BOOST_DLL_ALIAS (use the
-// WALLBENCH_REGISTER_PLUGIN macro below):
-//     wallbench_api_version   const std::uint32_t, == WALLBENCH_PLUGIN_API_VERSION
-//     wallbench_plugin_info   PluginInfo()          name, version, citation, parameters
-//     wallbench_create        BoundaryTreatment*(const ParameterSet&)
-// The host checks the API version before touching anything else, and keeps the library loaded for
-// as long as any object it created lives (LAMMPS plugin style).
+// treatment. A plugin is a shared library whose entry points WALLBENCH_REGISTER_PLUGIN
+// (plugin_export.hpp) exports. The host checks the API version before touching anything else,
+// then the ABI tag (plugin_abi.hpp), and keeps the library loaded for as long as any object it
+// created lives (LAMMPS plugin style).
 //
 // Stages (the plugin declares which it uses, as a LAMMPS fix declares its mask):
 //   1. setup               place wall particles from the geometry (arc-length sampling)
@@ -25,7 +22,7 @@
 #include <string>
 #include <vector>
 
-#include <boost/dll/alias.hpp>
+#include <boost/config.hpp>
 #include <nlohmann/json.hpp>
 
 #include "wallbench/neighbour_grid.hpp"
@@ -86,7 +83,9 @@ enum Stage : unsigned {
   kStageTimeStep      = 1u << 4,   // max_time_step is consulted
 };
 
-class BoundaryTreatment {
+// BOOST_SYMBOL_VISIBLE: plugins build with hidden visibility; the type's vtable and typeinfo must
+// still be one across the host and every library (dynamic_cast, exceptions).
+class BOOST_SYMBOL_VISIBLE BoundaryTreatment {
  public:
   virtual ~BoundaryTreatment() = default;
 
@@ -123,17 +122,3 @@ class BoundaryTreatment {
 };
 
 }  // namespace wallbench
-
-// Exports a plugin class. The class needs a static `PluginInfo info()` and a constructor taking
-// `const wallbench::ParameterSet&`. Use once per plugin library.
-#define WALLBENCH_REGISTER_PLUGIN(PluginClass)                                                    \
-  namespace wallbench_plugin_entry {                                                              \
-  const std::uint32_t api_version = WALLBENCH_PLUGIN_API_VERSION;                                 \
-  ::wallbench::PluginInfo plugin_info() { return PluginClass::info(); }                           \
-  ::wallbench::BoundaryTreatment* create(const ::wallbench::ParameterSet& params) {               \
-    return new PluginClass(params);                                                               \
-  }                                                                                               \
-  }                                                                                               \
-  BOOST_DLL_ALIAS(wallbench_plugin_entry::api_version, wallbench_api_version)                     \
-  BOOST_DLL_ALIAS(wallbench_plugin_entry::plugin_info, wallbench_plugin_info)                     \
-  BOOST_DLL_ALIAS(wallbench_plugin_entry::create, wallbench_create)

@@ -24,7 +24,7 @@ Reference
 \*---------------------------------------------------------------------------------------------------*/
 #include <algorithm>
 
-#include "wallbench/plugin_api.hpp"
+#include "wallbench/plugin_export.hpp"
 
 namespace tutorial {
 

@@ -1,4 +1,4 @@
-#include "dynamic_boundary.hpp"
+#include "dynamic.hpp"
 
 #include <algorithm>
 
@@ -65,8 +65,3 @@ nlohmann::json DynamicBoundary::run_summary() const {
 }
 
 }  // namespace wallbench::plugins
-
-// The comparison-gate test builds a deliberately weakened copy from this source (tests/fixtures/).
-#ifndef WALLBENCH_DYNAMIC_NO_REGISTER
-WALLBENCH_REGISTER_PLUGIN(wallbench::plugins::DynamicBoundary)
-#endif

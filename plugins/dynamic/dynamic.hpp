@@ -22,14 +22,14 @@ Description
     (where penetration is counted) lies halfway between them.
 
 Usage
-    | parameter      | meaning                                            | unit | default |
-    |----------------|----------------------------------------------------|------|---------|
-    | layers         | number of wall-particle layers                     | 1    | 2       |
-    | staggered      | shift odd layers by half a spacing along the wall   | bool | true    |
-    | offset         | distance of the first layer behind the wall        | dx   | 0.5     |
-    | layer_spacing  | distance between layers                            | dx   | 1.0     |
-    | spacing        | spacing of wall particles along the wall           | dx   | 1.0     |
-    | clamp_density  | clamp ρ_b ≥ ρ0 after each update                   | bool | true    |
+    | parameter     | meaning                                                                        | unit | default |
+    |---------------|--------------------------------------------------------------------------------|------|---------|
+    | layers        | number of wall-particle layers (Crespo et al. 2007: two rows)                  | 1    | 2       |
+    | staggered     | shift odd layers by half a spacing along the wall (Crespo et al. 2007, fig. 1) | bool | true    |
+    | offset        | distance of the first layer behind the wall curve                              | dx   | 0.5     |
+    | layer_spacing | distance between layers                                                        | dx   | 1.0     |
+    | spacing       | spacing of wall particles along the wall                                       | dx   | 1.0     |
+    | clamp_density | clamp wall density to >= rho0 (DualSPHysics; Hughes & Graham 2009)             | bool | true    |
 
 Example
     "boundary": {"name": "dynamic", "params": {"layers": 3, "staggered": false}}
