@@ -11,6 +11,8 @@ packages=(
   libgtest-dev                  # tests
   libcli11-dev                  # command line
   python3 python3-matplotlib python3-numpy   # plots of the comparison
+  python3-vtk9                  # the particle files read back by VTK itself: tests/cli/read_back_vtk.py
+  clang-14 libclang-rt-14-dev libomp-14-dev  # the scenario fuzzer (libFuzzer, clang's OpenMP): tests/fuzz
 )
 missing=()
 for p in "${packages[@]}"; do

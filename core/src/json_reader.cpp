@@ -5,9 +5,19 @@
 
 namespace wallbench {
 namespace {
+// A value as the message shows it: a pasted megabyte string must not become a megabyte message.
+std::string clipped(const std::string& s) {
+  if (s.size() <= 60) return s;
+  std::size_t cut = 57;
+  while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xC0) == 0x80) --cut;  // not inside a UTF-8 character
+  return s.substr(0, cut) + "...";
+}
+
+std::string shown(const nlohmann::json& v) { return clipped(v.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)); }
+
 std::string describe_type(const nlohmann::json& v) {
-  if (v.is_number()) return "a number (" + v.dump() + ")";
-  if (v.is_string()) return "a string (" + v.dump() + ")";
+  if (v.is_number()) return "a number (" + shown(v) + ")";
+  if (v.is_string()) return "a string (" + shown(v) + ")";
   if (v.is_boolean()) return "a boolean";
   if (v.is_null()) return "null";
   return std::string("an ") + v.type_name();
@@ -74,6 +84,9 @@ double JsonReader::required_positive(const std::string& key) {
 int JsonReader::integer(const std::string& key, int default_value) {
   const double v = number(key, default_value);
   if (std::floor(v) != v) throw InputError(path(key), "must be an integer, got " + nlohmann::json(v).dump(), "give a whole number");
+  // Beyond int the cast below is undefined (1e300 became INT_MIN, a negative count).
+  if (!(std::abs(v) <= 2147483647.0))
+    throw InputError(path(key), "must be an integer of at most 2147483647 in size, got " + nlohmann::json(v).dump(), "give a whole number of ordinary size");
   resolved_[key] = static_cast<int>(v);
   return static_cast<int>(v);
 }
@@ -120,8 +133,11 @@ std::vector<double> JsonReader::numbers(const std::string& key, std::size_t coun
       throw InputError(path(key), "must be an array of " + std::to_string(count) + " numbers, got " + describe_type(*v), fix);
     out.clear();
     for (std::size_t i = 0; i < v->size(); ++i) {
-      if (!(*v)[i].is_number()) throw InputError(path(key) + "/" + std::to_string(i), "must be a number", fix);
+      if (!(*v)[i].is_number())
+        throw InputError(path(key) + "/" + std::to_string(i), "must be a number, got " + describe_type((*v)[i]), fix);
       out.push_back((*v)[i].get<double>());
+      // as number() does: a scenario built in code (or a future parser) can hold inf or NaN
+      if (!std::isfinite(out.back())) throw InputError(path(key) + "/" + std::to_string(i), "must be finite", fix);
     }
   }
   resolved_[key] = out;
@@ -141,7 +157,14 @@ void JsonReader::finish() {
     if (std::find(known_.begin(), known_.end(), it.key()) != known_.end()) continue;
     std::string all;
     for (const auto& k : known_) all += (all.empty() ? "" : ", ") + k;
-    throw InputError(path(it.key()), "unknown key '" + it.key() + "'", "known keys here: " + all);
+    // The key as JSON text and the path escaped (RFC 6901): a key with '/' or a line break in it
+    // must still give one line that points at it.
+    std::string escaped;
+    for (char c : it.key()) escaped += c == '~' ? "~0" : c == '/' ? "~1" : std::string(1, c);
+    std::string segment = nlohmann::json(escaped).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+    segment = segment.substr(1, segment.size() - 2);  // the quotes off, control characters still escaped
+    segment = clipped(segment);
+    throw InputError(where_ + "/" + segment, "unknown key " + shown(nlohmann::json(it.key())), "known keys here: " + all);
   }
 }
 

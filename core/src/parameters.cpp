@@ -65,7 +65,11 @@ double ParameterSet::number(const std::string& name) const { return at(name).get
 int ParameterSet::integer(const std::string& name) const {
   const double v = number(name);
   if (std::floor(v) != v)
-    throw InputError(where_ + "/" + name, "must be an integer, got " + std::to_string(v), "give a whole number");
+    throw InputError(where_ + "/" + name, "must be an integer, got " + at(name).dump(), "give a whole number");
+  // Beyond int the cast is undefined: 1e300 became INT_MIN and the plugin's own check named that.
+  if (!(std::abs(v) <= 2147483647.0))
+    throw InputError(where_ + "/" + name, "must be an integer of ordinary size, got " + at(name).dump(),
+                     "give a whole number (`wallbench plugins` shows the default)");
   return static_cast<int>(v);
 }
 

@@ -4,8 +4,11 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iterator>
+#include <set>
 #include <sstream>
 
+#include "wallbench/host/plugin_host.hpp"
 #include "wallbench/json_reader.hpp"
 
 namespace wallbench {
@@ -22,6 +25,9 @@ void apply_overrides(json& doc, const std::vector<std::string>& overrides, const
     json value;
     try {
       value = json::parse(text);
+    } catch (const json::out_of_range&) {  // 1e400: taken as a word, it was refused as "a string"
+      throw InputError(where, "the number " + text + " is beyond the range of a double (±1.8e308)",
+                       "give a number of ordinary size (docs/scenario.md gives each key's admissible range)");
     } catch (const json::exception&) {
       value = text;  // a bare word is a string: --set boundary.name=<plugin>
     }
@@ -75,6 +81,80 @@ Reference read_reference(const fs::path& file, const std::string& where) {
 
 namespace {
 
+// Admissible ranges of the keys not read through JsonReader::in_range (docs/scenario.md lists
+// every one). Wide enough for any weakly compressible 2D case, narrow enough that a typo (1e300,
+// a sign) is refused before it hangs, exhausts memory or blows up the run.
+constexpr double kMaxCoordinate = 1e6;  // m: a point of a tank; doubles still resolve 1e-10 m there
+constexpr double kMaxLength = 1e4;      // m: a 10 km tank is beyond any 2D SPH case
+constexpr double kMaxTime = 1e5;        // s: a day of simulated time
+// Lattice points the fluid blocks span (Σ area/dx²): 386–440 B per particle measured
+// (docs/performance.md "Memory"), so 2e7 is ~9 GB whatever the machine (the run's own estimate
+// then compares with the memory free). A clipped block is scanned point by point: its whole area counts.
+constexpr double kMaxLatticePoints = 2e7;
+// Wall samples one layer needs (perimeter/dx); the plugins lay up to ten layers.
+constexpr double kMaxWallSamples = 1e7;
+
+std::string num(double v) { return json(v).dump(); }
+
+// The refusal JsonReader::in_range gives, for values read otherwise (array elements, limits that
+// depend on other keys). open_lo: lo itself is excluded, "(lo, hi]".
+void check_in(const std::string& where, double v, double lo, double hi, const std::string& unit, const std::string& fix,
+              bool open_lo = false) {
+  if ((open_lo ? v > lo : v >= lo) && v <= hi) return;
+  throw InputError(where,
+                   "must lie in " + std::string(open_lo ? "(" : "[") + num(lo) + ", " + num(hi) + "]" +
+                       (unit.empty() ? "" : " " + unit) + ", got " + num(v),
+                   fix);
+}
+
+double positive_at_most(JsonReader& r, const std::string& key, double default_value, double hi, const std::string& unit,
+                        const std::string& fix) {
+  const double v = r.number(key, default_value);
+  check_in(r.path(key), v, 0.0, hi, unit, fix, true);
+  return v;
+}
+
+std::vector<double> numbers_in(JsonReader& r, const std::string& key, std::size_t count, const std::vector<double>& default_value,
+                               double lo, double hi, const std::string& unit, const std::string& fix) {
+  const auto v = r.numbers(key, count, default_value);
+  for (std::size_t k = 0; k < v.size(); ++k) check_in(r.path(key) + "/" + std::to_string(k), v[k], lo, hi, unit, fix);
+  return v;
+}
+
+// A whole number in [lo, hi], read as a double so that 1e300 is refused before any cast.
+double whole_in(JsonReader& r, const std::string& key, double default_value, double lo, double hi, const std::string& fix) {
+  const double v = r.number(key, default_value);
+  check_in(r.path(key), v, lo, hi, "", fix);
+  if (std::floor(v) != v) throw InputError(r.path(key), "must be a whole number, got " + num(v), fix);
+  return v;
+}
+
+// Two blocks' world rectangles overlap with positive area (separating-axis test on their edge
+// normals; touching edges do not count, so blocks side by side stay allowed).
+bool blocks_overlap(const FluidBlock& a, const FluidBlock& b, double tolerance) {
+  const auto ca = a.world_corners(), cb = b.world_corners();
+  for (const auto* poly : {&ca, &cb})
+    for (int e = 0; e < 2; ++e) {
+      const geometry::Point2 d = (*poly)[e + 1] - (*poly)[e];
+      const geometry::Point2 n{-d.y, d.x};
+      const double len = n.norm();
+      double alo = INFINITY, ahi = -INFINITY, blo = INFINITY, bhi = -INFINITY;
+      for (const auto& p : ca) { alo = std::min(alo, n.dot(p) / len); ahi = std::max(ahi, n.dot(p) / len); }
+      for (const auto& p : cb) { blo = std::min(blo, n.dot(p) / len); bhi = std::max(bhi, n.dot(p) / len); }
+      if (ahi <= blo + tolerance || bhi <= alo + tolerance) return false;
+    }
+  return true;
+}
+
+// A scenario name becomes a folder (results/<name>/<boundary>) and a table column.
+void check_name(const std::string& name, const std::string& where) {
+  const bool control = std::any_of(name.begin(), name.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20; });
+  if (name.empty() || name == "." || name == ".." || name.find_first_of("/\\") != std::string::npos || control ||
+      name.size() > 200)
+    throw InputError(where, "must be a plain folder name (no '/', '\\', control characters, '.' or '..'; at most 200 bytes)",
+                     "use letters, digits, '_' and '-', e.g. \"dam_break\"");
+}
+
 Kernel::Type kernel_type(const std::string& name) {
   return name == "cubic_spline" ? Kernel::Type::cubic_spline : Kernel::Type::wendland_c2;
 }
@@ -88,37 +168,70 @@ void read_fluid(Scenario& s, JsonReader& top, const std::string& where) {
   for (std::size_t i = 0; i < blocks.size(); ++i) {
     JsonReader b(blocks[i], where + "/fluid/" + std::to_string(i));
     b.choice("type", "rectangle", {"rectangle"});
-    const auto lo = b.numbers("min", 2, {}), hi = b.numbers("max", 2, {});
+    const std::string corner_fix = "give the corner [x, y] in metres, inside the container";
+    const auto lo = numbers_in(b, "min", 2, {}, -kMaxCoordinate, kMaxCoordinate, "m", corner_fix);
+    const auto hi = numbers_in(b, "max", 2, {}, -kMaxCoordinate, kMaxCoordinate, "m", corner_fix);
     if (lo.empty() || hi.empty()) throw InputError(b.where(), "needs \"min\" and \"max\" corners", "write {\"min\": [x0, y0], \"max\": [x1, y1]} in metres");
     if (!(hi[0] > lo[0] && hi[1] > lo[1])) throw InputError(b.path("max"), "must be above and to the right of min", "swap or fix the corners");
-    const auto vel = b.numbers("velocity", 2, {0.0, 0.0});
-    const double omega = b.number("angular_velocity", 0.0);
+    // The sound speed's upper bound: a faster block is refused against the actual c0 later.
+    const auto vel = numbers_in(b, "velocity", 2, {0.0, 0.0}, -1e5, 1e5, "m/s", "give the block's initial velocity [vx, vy] in m/s");
+    const double omega = b.in_range("angular_velocity", 0.0, -1e6, 1e6, "rad/s", "give the block's initial spin in rad/s (default 0)");
     FluidBlock block{{lo[0], lo[1]}, {hi[0], hi[1]}, {vel[0], vel[1]}, omega};
-    block.rotation_deg = b.number("rotation_deg", 0.0);
-    if (!std::isfinite(block.rotation_deg) || std::abs(block.rotation_deg) > 360.0)
-      throw InputError(b.path("rotation_deg"), "must be an angle in [-360, 360] degrees", "give the block's tilt in degrees (default 0)");
-    const auto pivot = b.numbers("pivot", 2, {lo[0], lo[1]});
+    block.rotation_deg = b.in_range("rotation_deg", 0.0, -360.0, 360.0, "°", "give the block's tilt in degrees (default 0)");
+    const auto pivot = numbers_in(b, "pivot", 2, {lo[0], lo[1]}, -kMaxCoordinate, kMaxCoordinate, "m",
+                                  "give the point [x, y] the block turns about, in metres (default: min)");
     block.pivot = {pivot[0], pivot[1]};
     block.clip_to_container = b.boolean("clip_to_container", false);
     b.finish();
+    // Two blocks in the same place would put two particles on one lattice point: twice the mass
+    // there and pairs at zero distance, which no kernel gradient separates.
+    for (std::size_t k = 0; k < s.fluid.size(); ++k)
+      if (blocks_overlap(s.fluid[k], block, 1e-9 * (std::abs(hi[0] - lo[0]) + std::abs(hi[1] - lo[1]))))
+        throw InputError(b.where(), "overlaps fluid block " + std::to_string(k),
+                         "make the blocks meet edge to edge at most (a shared edge is fine), or merge them into one");
     s.fluid.push_back(block);
     resolved.push_back(b.resolved());
   }
   top.set_resolved("fluid", resolved);
+  // Memory: the lattice each block scans (clipped or not) and one wall layer, both in particles.
+  const double dx = s.physics.dx;
+  double lattice = 0.0;
+  for (const auto& b : s.fluid) lattice += (b.max.x - b.min.x) / dx * ((b.max.y - b.min.y) / dx);
+  if (!(lattice <= kMaxLatticePoints))
+    throw InputError(top.path("resolution") + "/dx",
+                     "gives " + num(std::round(lattice)) + " fluid lattice points, more than the " + num(kMaxLatticePoints) +
+                         " a run can hold (about 9 GB)",
+                     "use a larger dx or smaller fluid blocks (a clipped block counts with its whole area)");
+  const double wall = s.container->perimeter() / dx;
+  if (!(wall <= kMaxWallSamples))
+    throw InputError(top.path("resolution") + "/dx",
+                     "gives " + num(std::round(wall)) + " wall particles per layer along the container's " +
+                         num(s.container->perimeter()) + " m perimeter, more than " + num(kMaxWallSamples),
+                     "use a larger dx or a smaller container");
 }
 
 void read_validation(Scenario& s, JsonReader& top, const std::string& where, const fs::path& base) {
   JsonReader v(top.raw("validation"), where + "/validation");
+  // Sections are looked up with has(), which does not make a key known: an unknown one would be
+  // refused with an empty list of the known.
+  for (const char* section : {"surge_front", "residual_height", "hydrostatic"}) v.raw(section);
   json out = json::object();
+  // Fronts and heights are measured from a point of the tank.
+  const double x_lo = s.container->lower_left().x, x_hi = s.container->upper_right().x;
+  const std::string origin_fix = "give the x of the column's back wall, inside the container's extent in x";
+  // Martin & Moyce's records end at T ≈ 3–4; 1000 leaves room for any other record.
+  constexpr double kMaxNondimTime = 1e3;
   if (v.has("surge_front")) {
     JsonReader f(v.raw("surge_front"), v.path("surge_front"));
     s.surge_front.enabled = true;
     const std::string data = f.text("data", "data/martin_moyce_1952_surge_n2_2.csv");
-    s.surge_front.origin_x = f.number("origin_x", 0.0);
+    s.surge_front.origin_x = f.in_range("origin_x", 0.0, x_lo, x_hi, "m", origin_fix);
     // The column's width a and height n²a default to the first fluid block's (the column).
-    s.surge_front.column_width = f.positive("column_width", s.fluid.front().max.x - s.fluid.front().min.x);
-    s.surge_front.column_height = f.positive("column_height", s.fluid.front().max.y - s.fluid.front().min.y);
-    s.surge_front.t_max_nondim = f.positive("T_max", 3.0);
+    s.surge_front.column_width = positive_at_most(f, "column_width", s.fluid.front().max.x - s.fluid.front().min.x, kMaxLength, "m",
+                                                  "omit it (the first block's width) or give the column width a in metres");
+    s.surge_front.column_height = positive_at_most(f, "column_height", s.fluid.front().max.y - s.fluid.front().min.y, kMaxLength, "m",
+                                                   "omit it (the first block's height) or give the column height n²a in metres");
+    s.surge_front.t_max_nondim = positive_at_most(f, "T_max", 3.0, kMaxNondimTime, "", "omit it (3, the range of the data)");
     f.finish();
     s.surge_front.reference = read_reference(base / data, f.path("data"));
     out["surge_front"] = f.resolved();
@@ -127,10 +240,10 @@ void read_validation(Scenario& s, JsonReader& top, const std::string& where, con
     JsonReader f(v.raw("residual_height"), v.path("residual_height"));
     s.residual_height.enabled = true;
     const std::string data = f.text("data", "data/martin_moyce_1952_height_n2_2.csv");
-    s.residual_height.origin_x = f.number("origin_x", 0.0);
-    s.residual_height.column_width = f.positive("column_width", 1.0);
-    s.residual_height.column_height = f.positive("column_height", 2.0);
-    s.residual_height.tau_max = f.positive("tau_max", 3.0);
+    s.residual_height.origin_x = f.in_range("origin_x", 0.0, x_lo, x_hi, "m", origin_fix);
+    s.residual_height.column_width = positive_at_most(f, "column_width", 1.0, kMaxLength, "m", "give the column width a in metres");
+    s.residual_height.column_height = positive_at_most(f, "column_height", 2.0, kMaxLength, "m", "give the column height n²a in metres");
+    s.residual_height.tau_max = positive_at_most(f, "tau_max", 3.0, kMaxNondimTime, "", "omit it (3, the range of the data)");
     f.finish();
     s.residual_height.reference = read_reference(base / data, f.path("data"));
     out["residual_height"] = f.resolved();
@@ -138,9 +251,15 @@ void read_validation(Scenario& s, JsonReader& top, const std::string& where, con
   if (v.has("hydrostatic")) {
     JsonReader f(v.raw("hydrostatic"), v.path("hydrostatic"));
     s.hydrostatic.enabled = true;
-    s.hydrostatic.depth = f.required_positive("depth");
-    s.hydrostatic.settle_time = f.number("settle_time", 1.0);
-    const auto range = f.numbers("x_range", 2, {s.container->lower_left().x, s.container->upper_right().x});
+    if (!f.has("depth")) throw InputError(f.path("depth"), "is required but missing", "add \"depth\": <metres of water at rest>");
+    s.hydrostatic.depth = positive_at_most(f, "depth", 0.0, kMaxLength, "m", "give the depth of the water at rest in metres");
+    s.hydrostatic.settle_time = f.in_range("settle_time", 1.0, 0.0, kMaxTime, "s", "the time after which the field is averaged, e.g. 1.5");
+    // The band of x the field is averaged over must lie across the tank.
+    const auto range = numbers_in(f, "x_range", 2, {x_lo, x_hi}, x_lo, x_hi, "m (the container's extent in x)",
+                                  "omit it (the whole width) or give [x_min, x_max] inside the container");
+    if (!(range[1] > range[0]))
+      throw InputError(f.path("x_range"), "must be [x_min, x_max] with x_max > x_min, got [" + num(range[0]) + ", " + num(range[1]) + "]",
+                       "give the band of x the field is averaged over, e.g. [0.5, 1.5]");
     s.hydrostatic.x_min = range[0];
     s.hydrostatic.x_max = range[1];
     f.finish();
@@ -158,6 +277,27 @@ void read_probes(Scenario& s, JsonReader& top, const std::string& where, const f
   for (std::size_t i = 0; i < probes.size(); ++i) {
     const std::string pw = where + "/probes/" + std::to_string(i);
     SensorSpec spec = read_sensor(probes[i], pw, 2.0 * s.physics.h, s.physics.dx, "P" + std::to_string(i + 1));
+    // A disc or face larger than the tank's diagonal measures nothing a smaller one would not (and
+    // its neighbour search overflows); a point farther outside the wall than the disc sees no fluid.
+    const double diagonal = (s.container->upper_right() - s.container->lower_left()).norm();
+    check_in(pw + "/point/0", spec.point.x, -kMaxCoordinate, kMaxCoordinate, "m", "give the sensor point on the wall [x, y] in metres");
+    check_in(pw + "/point/1", spec.point.y, -kMaxCoordinate, kMaxCoordinate, "m", "give the sensor point on the wall [x, y] in metres");
+    check_in(pw + "/radius", spec.radius, 0.0, diagonal, "m (the container's diagonal is the upper end)",
+             "omit it (2h) or give the interpolation radius in metres", true);
+    check_in(pw + "/face_length", spec.face_length, 0.0, diagonal, "m (the container's diagonal is the upper end)",
+             "give the length of the sensitive face in metres (0 = a point sensor)");
+    // Above 1 GHz the box-car window is shorter than any time step: it records every step anyway.
+    check_in(pw + "/sample_rate_hz", spec.sample_rate_hz, 0.0, 1e9, "Hz", "give the sensor's sampling rate in Hz (0 = every step)");
+    check_in(pw + "/reference/H", spec.reference.H, 0.0, kMaxLength, "m", "give the height H of p/(ρgH), or 0 for the scenario's fall height");
+    for (int k = 0; k < 2; ++k)  // absent, the window is (−∞, ∞): every reference point
+      if (std::isfinite(spec.reference.window_T[k]))
+        check_in(pw + "/reference/window_T/" + std::to_string(k), spec.reference.window_T[k], -1e3, 1e3, "",
+                 "give the impact window in t√(g/H), e.g. [2.0, 7.0]");
+    const double outside = s.container->signed_distance(spec.point);
+    if (-outside > spec.radius)
+      throw InputError(pw + "/point", "lies " + num(-outside) + " m outside the container, farther than its radius " + num(spec.radius) + " m",
+                       "put the point on the wall (the closest wall point is at [" + num(s.container->closest(spec.point).point.x) + ", " +
+                           num(s.container->closest(spec.point).point.y) + "])");
     load_sensor_reference(spec, base, pw);
     spec.tangent = s.container->closest(spec.point).tangent;  // the wall does not move: once
     resolved.push_back(spec.resolved);
@@ -242,13 +382,17 @@ void read_settle(Scenario& s, JsonReader& top) {
   // repulsive wall's standoff is not overdamped into a creep. Measured on the dam break (dx 0.02,
   // monaghan_kos, docs/core.md): τ_c releases at 0.55 s before the standoff has converged (W(0.1 s)
   // = 0.022 E0), 3τ_c converges by 0.30 s (0.018 E0), 10τ_c by 1.0 s (0.018 E0).
-  s.settle.damping_time = st.positive("damping_time", 3.0 * H / (M_PI * c0));
-  s.settle.kinetic_fraction = st.positive("kinetic_fraction", 1e-5);
+  s.settle.damping_time = positive_at_most(st, "damping_time", 3.0 * H / (M_PI * c0), kMaxTime, "s",
+                                           "omit it (3H/(π c0), three critical damping times of the column)");
+  // K is compared with M g H: a fraction above 1 would release a column still falling.
+  s.settle.kinetic_fraction = positive_at_most(st, "kinetic_fraction", 1e-5, 1.0, "", "omit it (1e-5)");
   s.settle.min_time = st.number("min_time", 5.0 * s.settle.damping_time);
-  s.settle.max_time = st.positive("max_time", 50.0 * s.settle.damping_time);
-  s.settle.gate_gap_fraction = st.positive("gate_gap_fraction", 0.25);
-  if (s.settle.min_time < 0 || s.settle.min_time > s.settle.max_time)
-    throw InputError(st.path("min_time"), "must lie in [0, max_time]", "omit it (10 damping times) or lower it below settle.max_time");
+  s.settle.max_time = positive_at_most(st, "max_time", 50.0 * s.settle.damping_time, kMaxTime, "s",
+                                       "omit it (50 damping times) or give the latest release time in seconds");
+  // A gap beyond 100 block extents is no gate at all; the auto rule compares gap and extent.
+  s.settle.gate_gap_fraction = positive_at_most(st, "gate_gap_fraction", 0.25, 100.0, "", "omit it (0.25)");
+  check_in(st.path("min_time"), s.settle.min_time, 0.0, s.settle.max_time, "s (settle.max_time is the upper end)",
+           "omit it (5 damping times) or lower it below settle.max_time");
   const json& gates = st.raw("gates");
   if (gates.is_null() || (gates.is_string() && gates.get<std::string>() == "auto")) {
     s.settle.gates = automatic_gates(s, s.settle.gate_gap_fraction);
@@ -281,19 +425,133 @@ void read_settle(Scenario& s, JsonReader& top) {
 
 }  // namespace
 
+namespace {
+
+// A first pass over the text that the DOM parser cannot make: it knows the JSON path of every
+// value, so a syntax error, an overflowing number, a duplicate key (which nlohmann would resolve
+// silently, last one wins) or a runaway nesting (whose recursive copies and dumps overflow the
+// stack) is reported with the path where it happens.
+class SyntaxCheck final : public nlohmann::json_sax<json> {
+ public:
+  explicit SyntaxCheck(std::string file) : file_(std::move(file)) {}
+
+  bool null() override { return value(); }
+  bool boolean(bool) override { return value(); }
+  bool number_integer(number_integer_t) override { return value(); }
+  bool number_unsigned(number_unsigned_t) override { return value(); }
+  bool number_float(number_float_t, const string_t&) override { return value(); }
+  bool string(string_t&) override { return value(); }
+  bool binary(binary_t&) override { return value(); }
+  bool start_object(std::size_t) override { return open(true); }
+  bool key(string_t& k) override {
+    Frame& f = stack_.back();
+    f.key = k;
+    if (!f.keys.insert(k).second)
+      throw InputError(file_ + ": " + path(), "duplicate key " + json(k).dump() + ": JSON readers keep one of the two silently",
+                       "remove one of them");
+    return true;
+  }
+  bool end_object() override { return close(); }
+  bool start_array(std::size_t) override { return open(false); }
+  bool end_array() override { return close(); }
+  bool parse_error(std::size_t, const std::string& token, const nlohmann::detail::exception& e) override {
+    if (e.id == 406)
+      throw InputError(file_ + ": " + (stack_.empty() ? std::string("/") : path()),
+                       "the number " + token + " is beyond the range of a double (±1.8e308)",
+                       "write a number of ordinary size (docs/scenario.md gives each key's admissible range)");
+    std::string what = e.what();
+    const auto bracket = what.find("] ");
+    if (bracket != std::string::npos) what = what.substr(bracket + 2);  // drop "[json.exception.parse_error.101] "
+    // "last read: '...'" quotes the offending bytes: garbage must not reach the terminal raw.
+    std::string printable;
+    for (unsigned char c : what) {
+      static const char* hex = "0123456789ABCDEF";
+      if (c >= 0x80 || c < 0x20) printable += std::string("\\x") + hex[c >> 4] + hex[c & 15];
+      else printable += static_cast<char>(c);
+    }
+    what = printable;
+    throw InputError(file_, "is not valid JSON" + (stack_.empty() ? std::string() : " (after " + path() + ")") + ": " + what,
+                     "fix the syntax at the line and column given (comments // and /* */ are allowed, trailing commas are not)");
+  }
+
+ private:
+  // No scenario key nests deeper than 5 levels (probes/i/reference/window_T/k).
+  static constexpr std::size_t kMaxDepth = 32;
+  struct Frame {
+    bool object = false;
+    std::string key;
+    std::size_t count = 0;  // elements of an array seen so far
+    std::set<std::string> keys;
+  };
+  std::string path() const {
+    std::string p;
+    for (const auto& f : stack_) {
+      if (!f.object) { p += "/" + std::to_string(f.count); continue; }
+      if (f.keys.empty()) continue;
+      p += "/";
+      for (char c : f.key) p += c == '~' ? "~0" : c == '/' ? "~1" : std::string(1, c);
+    }
+    return p.empty() ? "/" : p;
+  }
+  bool value() {
+    if (!stack_.empty() && !stack_.back().object) ++stack_.back().count;
+    return true;
+  }
+  bool open(bool object) {
+    if (stack_.size() >= kMaxDepth)
+      throw InputError(file_ + ": " + path(), "nests deeper than " + std::to_string(kMaxDepth) + " levels",
+                       "no scenario key nests more than 5 levels (docs/scenario.md)");
+    stack_.push_back(Frame{object, "", 0, {}});
+    return true;
+  }
+  bool close() {
+    stack_.pop_back();
+    return value();
+  }
+  std::string file_;
+  std::vector<Frame> stack_;
+};
+
+json read_scenario_json(const fs::path& file) {
+  const std::string name = file.string();
+  std::error_code ec;
+  const auto status = fs::status(file, ec);
+  if (!fs::exists(status)) throw InputError(name, "cannot open the scenario file: it does not exist", "check the path");
+  if (fs::is_directory(status)) throw InputError(name, "is a folder, not a scenario file", "give the path of the scenario's .json file");
+  // A FIFO or a device (/dev/zero) would block or never end.
+  if (!fs::is_regular_file(status)) throw InputError(name, "is not a regular file", "give the path of the scenario's .json file");
+  // A scenario is a few kB; even a 10⁵-point polygon is a few MB.
+  const auto size = fs::file_size(file, ec);
+  if (!ec && size > (64u << 20))
+    throw InputError(name, "is " + std::to_string(size) + " bytes, larger than any scenario (64 MiB)", "check that this is the scenario file");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(name, "cannot open the scenario file", "check the path and its permissions");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw InputError(name, "is empty", "write the scenario as one JSON object, {\"container\": ..., \"fluid\": ..., ...} (docs/scenario.md)");
+  // nlohmann skips a UTF-8 byte-order mark but reads UTF-16 and UTF-32 as garbage bytes.
+  const auto starts = [&](const char* bom, std::size_t n) { return text.size() >= n && text.compare(0, n, bom, n) == 0; };
+  if (starts("\xFF\xFE", 2) || starts("\xFE\xFF", 2) || starts("\x00\x00\xFE\xFF", 4))
+    throw InputError(name, "is encoded as UTF-16 or UTF-32 (it starts with that byte-order mark)", "save it as UTF-8");
+  SyntaxCheck check(name);
+  json::sax_parse(text, &check, json::input_format_t::json, true, /*ignore_comments=*/true);
+  try {
+    return json::parse(text, nullptr, true, /*ignore_comments=*/true);
+  } catch (const json::exception& e) {  // the check above accepted it: not expected, but never a crash
+    throw InputError(name, std::string("is not valid JSON: ") + e.what(), "fix the syntax at the line and column given");
+  }
+}
+
+}  // namespace
+
 Scenario load_scenario(const fs::path& file, const std::vector<std::string>& overrides, const std::string& boundary_override) {
   Scenario s;
   s.file = file;
   const std::string where = file.string() + ": ";
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string(), "cannot open the scenario file", "check the path");
-  json doc;
-  try {
-    doc = json::parse(in, nullptr, true, /*ignore_comments=*/true);
-  } catch (const json::parse_error& e) {
-    throw InputError(file.string(), std::string("is not valid JSON: ") + e.what(), "fix the syntax at the byte position given");
-  }
-  if (!doc.is_object()) throw InputError(where + "/", "the scenario must be a JSON object", "start the file with {");
+  json doc = read_scenario_json(file);
+  if (!doc.is_object())
+    throw InputError(where + "/", std::string("the scenario must be a JSON object, got ") + (doc.is_array() ? "an " : "a ") + doc.type_name(),
+                     "write the whole scenario as one object: { \"container\": ..., \"fluid\": [...], ... }");
   // Overrides of boundary.params are meant for the boundary that runs (also under --boundary X,
   // where the file's own params, written for another plugin, are dropped): keep them apart.
   std::vector<std::string> general, param_overrides;
@@ -304,11 +562,16 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
   }
   apply_overrides(doc, general, file.string());
   json set_params = json::object();
-  apply_overrides(set_params, param_overrides, file.string());
+  try {
+    apply_overrides(set_params, param_overrides, file.string());
+  } catch (const InputError& e) {  // name the option as it was typed, prefix included
+    throw InputError("--set boundary.params." + e.where().substr(std::string("--set ").size()), e.problem(), e.fix());
+  }
   const fs::path base = file.parent_path();
 
   JsonReader top(doc, where);
   s.name = top.text("name", file.stem().string());
+  check_name(s.name, top.path("name"));
   s.description = top.text("description", "");
   top.text("documentation", "");  // free text explaining the case (sources, choices)
 
@@ -319,7 +582,9 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
 
   // Resolution.
   JsonReader res(top.raw("resolution"), top.path("resolution"));
-  s.physics.dx = res.required_positive("dx");
+  // A micron (continuum still holds) to 100 m (a coarse ocean-scale preview).
+  if (!res.has("dx")) throw InputError(res.path("dx"), "is required but missing", "add \"resolution\": {\"dx\": <metres>}");
+  s.physics.dx = res.in_range("dx", 0.0, 1e-6, 100.0, "m", "the initial particle spacing, e.g. 0.02 (a tenth of the column's width or less)");
   const double h_over_dx = res.in_range("h_over_dx", 1.3, 1.0, 3.0, "", "1.3 (PySPH, DualSPHysics) to 2; below 1 a particle has too few neighbours");
   res.finish();
   top.set_resolved("resolution", res.resolved());
@@ -362,8 +627,31 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
   s.physics.max_fall_height = std::max(hmax, s.physics.dx);
   s.physics.delta_reference_height = lowest + s.physics.max_fall_height;
   s.physics.eos.c0 = c0_given > 0 ? c0_given : c0_factor * std::sqrt(2.0 * gmag * s.physics.max_fall_height);
-  if (gmag < 1e-12 && c0_given <= 0)
+  if (gvec.norm() < 1e-12 && c0_given <= 0)  // gmag is floored at 1e-12 above: this test must not use it
     throw InputError(ph.path("c0"), "cannot be derived without gravity", "set physics.c0 explicitly for a case without gravity");
+  // The bound c0_factor >= 1 puts on the automatic c0, for a given one: below the free-fall speed
+  // from the column's top, the falling fluid is supersonic.
+  const double fall_speed = std::sqrt(2.0 * gvec.norm() * s.physics.max_fall_height);
+  if (c0_given > 0 && c0_given < fall_speed)
+    throw InputError(ph.path("c0"),
+                     "is below the free-fall speed √(2 g H) = " + num(fall_speed) + " m/s of this fluid (Mach > 1 once it falls)",
+                     "omit it (c0 = 10 √(2 g H), Mach 0.1) or give at least " + num(10.0 * fall_speed) + " m/s");
+  // Weak compressibility holds for Mach ≪ 1 (density errors ~ Mach², Monaghan 1994): a block
+  // that starts at or above the sound speed is outside the model, not a hard case of it.
+  for (std::size_t i = 0; i < s.fluid.size(); ++i) {
+    const auto& b = s.fluid[i];
+    const geometry::Point2 centre = b.to_world((b.min + b.max) * 0.5);
+    double fastest = 0.0;
+    for (const geometry::Point2 corner : b.world_corners()) {
+      const geometry::Point2 arm = corner - centre;
+      fastest = std::max(fastest, (b.velocity + geometry::Point2{-b.angular_velocity * arm.y, b.angular_velocity * arm.x}).norm());
+    }
+    if (fastest >= s.physics.eos.c0)
+      throw InputError(where + "/fluid/" + std::to_string(i) + (b.angular_velocity != 0.0 ? "/angular_velocity" : "/velocity"),
+                       "starts particles at " + num(fastest) + " m/s, at or above the sound speed c0 = " + num(s.physics.eos.c0) +
+                           " m/s (Mach >= 1: the weakly compressible model does not hold)",
+                       "lower the speed, or set physics.c0 to ten times the fastest speed (Mach 0.1)");
+  }
   ph.finish();
   json phys = ph.resolved();
   phys["c0_used"] = s.physics.eos.c0;
@@ -373,16 +661,22 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
 
   // Time.
   JsonReader t(top.raw("time"), top.path("time"));
-  s.time.end = t.required_positive("end");
+  if (!t.has("end")) throw InputError(t.path("end"), "is required but missing", "add \"time\": {\"end\": <seconds>}");
+  s.time.end = positive_at_most(t, "end", 0.0, kMaxTime, "s", "the simulated time in seconds, e.g. 2");
   s.time.cfl = t.in_range("cfl", 0.25, 1e-6, 1.0, "", "0.25; the dam break turns unstable between 0.30 and 0.35 (docs/performance.md)");
   s.time.force_factor = t.in_range("force_factor", 0.25, 1e-6, 100.0, "", "0.25 (a large value switches the force criterion off)");
-  s.time.output_interval = t.positive("output_interval", std::max(s.time.end / 40.0, 1e-6));
-  s.time.series_interval = t.positive("series_interval", std::max(s.time.end / 400.0, 1e-7));
-  s.time.max_steps = static_cast<std::int64_t>(t.positive("max_steps", 5.0e7));
-  s.time.sort_every = t.integer("sort_every", 25);
-  s.time.checkpoint_at = t.number("checkpoint_at", -1.0);
+  s.time.output_interval = positive_at_most(t, "output_interval", std::max(s.time.end / 40.0, 1e-6), kMaxTime, "s",
+                                            "omit it (time.end/40) or give the time between frames in seconds");
+  s.time.series_interval = positive_at_most(t, "series_interval", std::max(s.time.end / 400.0, 1e-7), kMaxTime, "s",
+                                            "omit it (time.end/400) or give the time between series.csv rows in seconds");
+  // 1e12 steps is years of wall time; beyond int64 the cast would be undefined.
+  s.time.max_steps = static_cast<std::int64_t>(whole_in(t, "max_steps", 5.0e7, 1.0, 1e12, "omit it (5e7) or give a whole number of steps"));
+  s.time.sort_every = static_cast<int>(whole_in(t, "sort_every", 25, 0.0, 1e6, "omit it (25); 0 never re-sorts"));
+  s.time.checkpoint_at = t.in_range("checkpoint_at", -1.0, -kMaxTime, kMaxTime, "s", "omit it (-1: never) or give a time before time.end");
+  s.time.checkpoint_every = t.in_range("checkpoint_every", 0.0, 0.0, 1e6, "s",
+                                       "a tenth of time.end or so; 0 (the default) writes no periodic checkpoint");
   s.time.dt_floor_fraction = t.positive("dt_floor_fraction", 1e-3);
-  if (s.time.dt_floor_fraction >= 1.0)
+  if (!(s.time.dt_floor_fraction < 1.0))
     throw InputError(t.path("dt_floor_fraction"), "must lie in (0, 1), got " + std::to_string(s.time.dt_floor_fraction),
                      "omit it (1e-3: the run stops when dt falls below a thousandth of its first value)");
   t.finish();
@@ -393,11 +687,20 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
   // Boundary choice.
   JsonReader bd(top.raw("boundary"), top.path("boundary"));
   const std::string named = bd.text("name", "");  // no default: the core names no treatment
+  if (named.size() > 200 || std::any_of(named.begin(), named.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20; }))
+    throw InputError(bd.path("name"), "is not a plugin name (control characters, or longer than 200 bytes)", "`wallbench plugins` lists the names");
   const json& params = bd.raw("params");
   const json& by_plugin = bd.raw("params_by_plugin");
   bd.finish();
   if (!by_plugin.is_null() && !by_plugin.is_object())
     throw InputError(bd.path("params_by_plugin"), "must be an object {plugin name: {params}}", "write \"params_by_plugin\": {\"lennard_jones\": {\"p1\": 12}}");
+  // Checked for every plugin, not just the one that runs: merging a non-object below threw a raw
+  // nlohmann type error (exit 4), and a compare run would meet it only at that plugin's turn.
+  if (by_plugin.is_object())
+    for (auto it = by_plugin.begin(); it != by_plugin.end(); ++it)
+      if (!it.value().is_object())
+        throw InputError(bd.path("params_by_plugin") + "/" + it.key(), "must be an object of parameters, got " + std::string(it.value().type_name()),
+                         "write \"" + it.key() + "\": {\"name\": value, ...}");
   s.boundary_name = boundary_override.empty() ? named : boundary_override;
   json chosen = json::object();
   if (by_plugin.is_object() && by_plugin.contains(s.boundary_name)) chosen = by_plugin.at(s.boundary_name);
@@ -415,9 +718,20 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
       if (!plugins[i].is_string()) throw InputError(top.path("plugins") + "/" + std::to_string(i), "must be a string path", "quote the path");
       fs::path p = plugins[i].get<std::string>();
       if (!p.is_absolute()) p = base / p;
+      const std::string pw = top.path("plugins") + "/" + std::to_string(i);
       if (!fs::exists(p))
-        throw InputError(top.path("plugins") + "/" + std::to_string(i), "plugin library " + p.string() + " does not exist",
+        throw InputError(pw, "plugin library " + p.string() + " does not exist",
                          "give the path of a built plugin (relative paths start at the scenario's folder)");
+      if (fs::is_directory(p))
+        throw InputError(pw, "plugin library " + p.string() + " is a folder, not a library",
+                         "give the path of the .so file, or pass the folder with --plugin-path");
+      // Loaded once here, so that a text file, a library of another architecture or API version is
+      // refused with this JSON path (the host names only the library); the host loads it again.
+      try {
+        PluginHost::load(p);
+      } catch (const InputError& e) {
+        throw InputError(pw, e.where() + " " + e.problem(), e.fix());
+      }
       s.plugin_files.push_back(p);
     }
   }

@@ -52,6 +52,9 @@ class DynamicBoundary final : public BoundaryTreatment {
   unsigned stages() const override { return kStageWallParticles | kStageAdvanceWall; }
   void setup(const SetupContext& ctx, WallParticles& wall) override;
   void advance_wall_particles(const StepContext& ctx, WallParticles& wall) override;
+  // The run's largest wall density (a summary figure) is the only state beyond the wall particles.
+  nlohmann::json save_state() const override { return {{"max_wall_density", max_wall_density_}}; }
+  void load_state(const nlohmann::json& state) override { max_wall_density_ = state.at("max_wall_density"); }
   nlohmann::json run_summary() const override;
 
  private:

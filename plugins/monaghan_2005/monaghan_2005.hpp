@@ -99,6 +99,9 @@ class Monaghan2005 final : public BoundaryTreatment {
   void setup(const SetupContext& ctx, WallParticles& wall) override;
   void add_wall_terms(const StepContext& ctx, const FluidParticles& fluid, const WallParticles& wall, WallTerms& out) override;
   double max_time_step(const StepContext& ctx, const FluidParticles& fluid) const override;
+  // The run's largest ω·dt (a summary figure) is the only state beyond the markers.
+  nlohmann::json save_state() const override { return {{"max_omega_dt", max_omega_dt_}}; }
+  void load_state(const nlohmann::json& state) override { max_omega_dt_ = state.at("max_omega_dt"); }
   nlohmann::json run_summary() const override;
 
   // F(q) and Γ(y) of Monaghan (2005): plugins/common/monaghan_2005_profile.hpp.

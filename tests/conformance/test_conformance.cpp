@@ -386,6 +386,8 @@ TEST_P(Conformance, CheckpointResume) {
   EXPECT_NEAR(a.ledger().wall_work_constraint, b.ledger().wall_work_constraint, 1e-12 * std::max(1.0, std::abs(a.ledger().e0)));
   EXPECT_EQ(a.penetration().crossings, b.penetration().crossings);
   EXPECT_NEAR(a.ledger().dissipated, b.ledger().dissipated, 1e-12 * std::max(1.0, std::abs(a.ledger().e0)));
+  // The plugin's summary figures too (running maxima, counters): state it must save as well.
+  EXPECT_EQ(a.boundary().run_summary(), b.boundary().run_summary()) << name() << ": run_summary() after resuming differs";
 }
 
 // 7. ----------------------------------------------------------------------------------------------
