@@ -542,25 +542,33 @@ json read_scenario_json(const fs::path& file) {
   }
 }
 
+// Overrides of boundary.params are meant for the boundary that runs (also under --boundary X,
+// where the file's own params, written for another plugin, are dropped): they are kept apart.
+constexpr const char* kParamPrefix = "boundary.params.";
+bool is_param_override(const std::string& o) { return o.rfind(kParamPrefix, 0) == 0; }
+
 }  // namespace
+
+json read_scenario_document(const fs::path& file, const std::vector<std::string>& overrides) {
+  json doc = read_scenario_json(file);
+  if (!doc.is_object())
+    throw InputError(file.string() + ": /", std::string("the scenario must be a JSON object, got ") + (doc.is_array() ? "an " : "a ") + doc.type_name(),
+                     "write the whole scenario as one object: { \"container\": ..., \"fluid\": [...], ... }");
+  std::vector<std::string> general;
+  for (const auto& o : overrides)
+    if (!is_param_override(o)) general.push_back(o);
+  apply_overrides(doc, general, file.string());
+  return doc;
+}
 
 Scenario load_scenario(const fs::path& file, const std::vector<std::string>& overrides, const std::string& boundary_override) {
   Scenario s;
   s.file = file;
   const std::string where = file.string() + ": ";
-  json doc = read_scenario_json(file);
-  if (!doc.is_object())
-    throw InputError(where + "/", std::string("the scenario must be a JSON object, got ") + (doc.is_array() ? "an " : "a ") + doc.type_name(),
-                     "write the whole scenario as one object: { \"container\": ..., \"fluid\": [...], ... }");
-  // Overrides of boundary.params are meant for the boundary that runs (also under --boundary X,
-  // where the file's own params, written for another plugin, are dropped): keep them apart.
-  std::vector<std::string> general, param_overrides;
-  for (const auto& o : overrides) {
-    const std::string prefix = "boundary.params.";
-    if (o.rfind(prefix, 0) == 0) param_overrides.push_back(o.substr(prefix.size()));
-    else general.push_back(o);
-  }
-  apply_overrides(doc, general, file.string());
+  json doc = read_scenario_document(file, overrides);
+  std::vector<std::string> param_overrides;
+  for (const auto& o : overrides)
+    if (is_param_override(o)) param_overrides.push_back(o.substr(std::string(kParamPrefix).size()));
   json set_params = json::object();
   try {
     apply_overrides(set_params, param_overrides, file.string());

@@ -125,7 +125,8 @@ TEST(Compare, MissingScenarioIsBadInput) {
   const fs::path dir = scratch("missing");
   const Result r = wallbench({"compare", (dir / "nope.json").string(), "--no-plots"}, dir);
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("scenario file not found"), std::string::npos) << r.err;
+  // The reader `run` uses, so the same message as `wallbench run nope.json`.
+  EXPECT_NE(r.err.find("nope.json: cannot open the scenario file: it does not exist"), std::string::npos) << r.err;
 }
 
 TEST(Compare, BadBaselineIsBadInput) {

@@ -134,6 +134,12 @@ struct Scenario {
 // Applies "key.path=value" overrides (value parsed as JSON, else taken as a string) to a document.
 void apply_overrides(nlohmann::json& doc, const std::vector<std::string>& overrides, const std::string& file);
 
+// The scenario file as JSON (read with the same checks: size, encoding, syntax, duplicate keys),
+// with the --set overrides applied as load_scenario applies them (boundary.params.* excepted: they
+// belong to the plugin that runs). `compare` plans its cases on this document, so `run` and
+// `compare` read every scenario one way.
+nlohmann::json read_scenario_document(const std::filesystem::path& file, const std::vector<std::string>& overrides);
+
 // Reads, overrides, validates. `boundary_override` (non-empty) replaces boundary.name; the file's
 // boundary.params then apply only if they were written for that same boundary (params_by_plugin
 // holds per-plugin values), while --set boundary.params.* always apply to the boundary that runs.

@@ -24,6 +24,7 @@
 #include "wallbench/driver/report.hpp"
 #include "wallbench/driver/scheduler.hpp"
 #include "wallbench/errors.hpp"
+#include "wallbench/scenario.hpp"
 
 #ifndef WALLBENCH_EXPERIMENTS_DIR
 #define WALLBENCH_EXPERIMENTS_DIR ""
@@ -148,33 +149,6 @@ int available_cpus() {
   return std::max(1u, std::thread::hardware_concurrency());
 }
 
-// Applies one `key.path=value` to a copy of the scenario, as `run` will, so the driver reads the
-// same time.end, resolution.dx and compare.* the children see. The value is JSON when it parses
-// as JSON (numbers, true/false, arrays, objects), a string otherwise.
-void apply_set(json& doc, const std::string& assignment) {
-  const auto eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw InputError("--set " + assignment, "expected key.path=value", "e.g. --set resolution.dx=0.02");
-  const std::string path = assignment.substr(0, eq), text = assignment.substr(eq + 1);
-  json value;
-  try {
-    value = json::parse(text);
-  } catch (const std::exception&) {
-    value = text;
-  }
-  json* node = &doc;
-  std::stringstream ss(path);
-  std::string part;
-  std::vector<std::string> parts;
-  while (std::getline(ss, part, '.')) parts.push_back(part);
-  for (std::size_t i = 0; i < parts.size(); ++i) {
-    if (parts[i].empty()) throw InputError("--set " + assignment, "empty key in the path", "");
-    if (!node->is_object()) *node = json::object();
-    node = &(*node)[parts[i]];
-  }
-  *node = value;
-}
-
 double number_at(const json& doc, const std::string& pointer, double fallback) {
   const auto* v = find_value(doc, pointer);
   return v && v->is_number() ? v->get<double>() : fallback;
@@ -285,16 +259,9 @@ int run_compare(const Options& o) {
   if (o.scenario.empty())
     throw InputError("wallbench compare", "no scenario given", "wallbench compare experiments/dam_break.json");
   const fs::path scenario_path = fs::absolute(o.scenario);
-  std::ifstream sin(scenario_path);
-  if (!fs::is_regular_file(scenario_path) || !sin)
-    throw InputError(o.scenario, "scenario file not found", "give the path of a scenario JSON, e.g. experiments/dam_break.json");
-  json scenario;
-  try {
-    scenario = json::parse(sin, nullptr, true, true);
-  } catch (const std::exception& e) {
-    throw InputError(o.scenario, std::string("not valid JSON: ") + e.what(), "fix the JSON syntax");
-  }
-  for (const auto& s : o.sets) apply_set(scenario, s);
+  // The document `run` will read, overrides applied the same way (core/src/scenario.cpp): the
+  // driver plans on time.end, resolution.dx and compare.* as the children will see them.
+  const json scenario = read_scenario_document(scenario_path, o.sets);
   const std::string name = scenario.value("name", scenario_path.stem().string());
   const double dx = number_at(scenario, "/resolution/dx", 0.0);
   const double t_end = number_at(scenario, "/time/end", 0.0);
