@@ -110,9 +110,14 @@ inline void record(const std::string& name, const std::string& key, double value
   const Bound b = bound_for(name, key);
   std::ostringstream line;
   line.precision(6);
-  line << "[conformance] " << name << " " << key << " = " << value << "  (bound " << b.value << " from '" << b.source << "'";
-  if (std::isfinite(b.value) && value > 0) line << ", margin " << b.value / value;
-  line << ")";
+  line << "[conformance] " << name << " " << key << " = " << value;
+  if (std::isfinite(b.value)) {
+    line << "  (bound " << b.value << " from '" << b.source << "'";
+    if (value > 0) line << ", margin " << b.value / value;
+    line << ")";
+  } else {
+    line << "  (measured only: no bound in bounds.json)";  // an exact check, or a figure kept for the record
+  }
   std::cout << line.str() << std::endl;
   ::testing::Test::RecordProperty(key, std::to_string(value));
   if (const char* file = std::getenv("WALLBENCH_CONFORMANCE_RECORD")) {

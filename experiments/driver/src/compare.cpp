@@ -219,11 +219,13 @@ std::string dx_label(double dx) {
 
 fs::path find_plot_script() {
   if (const char* env = std::getenv("WALLBENCH_PLOT_SCRIPT")) return env;
+  // The copy installed beside this executable first: an installed `compare` must not run a
+  // script from the source tree it was built from (which may have changed or gone).
   std::vector<fs::path> candidates;
-  if (std::string(WALLBENCH_EXPERIMENTS_DIR).size())
-    candidates.push_back(fs::path(WALLBENCH_EXPERIMENTS_DIR) / "plots" / "plot_comparison.py");
   const fs::path exe_dir = fs::path(self_executable()).parent_path();
   candidates.push_back(exe_dir / ".." / "share" / "wallbench" / "experiments" / "plots" / "plot_comparison.py");
+  if (std::string(WALLBENCH_EXPERIMENTS_DIR).size())
+    candidates.push_back(fs::path(WALLBENCH_EXPERIMENTS_DIR) / "plots" / "plot_comparison.py");
   for (const auto& c : candidates)
     if (fs::exists(c)) return c;
   return {};
