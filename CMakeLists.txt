@@ -45,9 +45,15 @@ if(WALLBENCH_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "WALLBENCH_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++-14")
   endif()
+  set(_ignorelist ${PROJECT_SOURCE_DIR}/tests/fuzz/coverage_ignorelist.txt)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
-                      -fsanitize-coverage-ignorelist=${PROJECT_SOURCE_DIR}/tests/fuzz/coverage_ignorelist.txt)
+                      -fsanitize-coverage-ignorelist=${_ignorelist})
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+  # The compiler reads the ignorelist but the build does not track it: its hash in the flags makes
+  # an edit reconfigure and recompile.
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_ignorelist})
+  file(SHA1 ${_ignorelist} _ignorelist_sha1)
+  add_compile_definitions(WALLBENCH_FUZZ_IGNORELIST_SHA1=${_ignorelist_sha1})
 endif()
 
 include(GNUInstallDirs)

@@ -1,9 +1,11 @@
-# The two README commands. Both run the idempotent package set-up first.
+# The two README commands, and the sanitizer and fuzzing runs of docs/testing.md. All run the
+# idempotent package set-up first.
 BUILD   ?= build
 PRESET  ?= release
 JOBS    ?= $(shell nproc)
+FUZZ_SECONDS ?= 300
 
-.PHONY: deps build compare test clean
+.PHONY: deps build compare test test-asan fuzz clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -17,6 +19,16 @@ compare: build
 
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+
+# The unit, cli and conformance suites built with ASan + UBSan (build-asan); fails on any report.
+test-asan: deps
+	cmake --preset asan >/dev/null
+	cmake --build --preset asan -j $(JOBS)
+	bash scripts/test-sanitized.sh build-asan '^(unit|cli|conformance)$$' $(JOBS)
+
+# A longer run of the scenario fuzzer than the 60 s of `make test`, in the same clang tree.
+fuzz: deps
+	bash tests/fuzz/run_scenario_fuzzer.sh . $(BUILD)/fuzz $(FUZZ_SECONDS)
 
 clean:
 	rm -rf $(BUILD) build-debug build-asan results
