@@ -217,6 +217,11 @@ TEST(RunBudget, AScenarioAboveTheParticleStepBudgetIsRefusedBeforeItRuns) {
 }
 
 TEST(RunBudget, AScenarioThatCannotFitInMemoryIsRefusedBeforeAllocating) {
+#if defined(__SANITIZE_ADDRESS__)
+  // ASan reserves terabytes of address space for its shadow memory at start-up, so an instrumented
+  // wallbench cannot start under any `ulimit -v`; the release build runs this test.
+  GTEST_SKIP() << "needs an address-space limit, which an ASan build cannot run under";
+#endif
   const auto dir = test::temp_dir("memory");
   // Under a 1.5 GB address-space limit (as a batch system sets one), the dam break at dx = 0.5 mm
   // (8e6 fluid particles, ≈ 5 GB at the measured bytes per particle) must be refused up front.
