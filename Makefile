@@ -17,8 +17,12 @@ build: deps
 compare: build
 	$(BUILD)/bin/wallbench compare experiments/dam_break.json --boundaries all --out results/dam_break
 
+# OMP_WAIT_POLICY=passive: ctest runs $(JOBS) tests at once, each with up to $(JOBS) OpenMP threads,
+# and threads spinning at a barrier steal the cores the others need (measured on 2 vCPUs beside a
+# 2-job build: the two StatefulPlugins/CheckpointResume tests side by side 48 s spinning, 11 s
+# passive). The results do not depend on how idle threads wait.
 test: build
-	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+	OMP_WAIT_POLICY=passive ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
 # The unit, cli and conformance suites built with ASan + UBSan (build-asan); fails on any report.
 test-asan: deps

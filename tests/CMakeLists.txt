@@ -67,6 +67,8 @@ endfunction()
 wallbench_test_suite(unit unit)
 wallbench_test_suite(conformance conformance)
 wallbench_test_suite(cli cli)
+# After the discovered tests (so it can label them): the label `long` (tests/long_tests.cmake).
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/long_tests.cmake)
 
 # User job 2 end to end: install, build docs/examples/out_of_tree_plugin with find_package(wallbench), run it.
 add_test(NAME install.out_of_tree_plugin

@@ -1,0 +1,24 @@
+# Included by ctest after the tests gtest_discover_tests found (TEST_INCLUDE_FILES, tests/CMakeLists.txt):
+# adds the label `long` to the tests that run whole cases several times over to compare them
+# (resume against uninterrupted, one thread against two, a killed compare against a fresh one).
+# `make test` runs them like any other; the sanitizer run leaves them out (scripts/test-sanitized.sh,
+# WALLBENCH_SANITIZE_LONG=1 keeps them): under ASan each takes minutes, and every code path they
+# reach — checkpoint writing and reading, the threaded loops, compare's scheduler — is also reached
+# by the shorter tests of the same suites. `ctest -L long -N` lists them.
+# Matched by name: a renamed test loses the label, which makes the sanitizer run slower, not weaker.
+set(_wallbench_long_tests
+  "^StatefulPlugins/CheckpointResume\\."
+  "^CheckpointResume\\.ARunKilledAtARandomMoment"
+  "^CompareResume\\."
+  "^Plugins/Determinism\\.")
+foreach(_suite IN ITEMS cli conformance unit)
+  foreach(_test IN LISTS wallbench_${_suite}_tests_TESTS)
+    foreach(_pattern IN LISTS _wallbench_long_tests)
+      if(_test MATCHES "${_pattern}")
+        # set_tests_properties replaces the labels: keep the suite's own.
+        set_tests_properties("${_test}" PROPERTIES LABELS "${_suite};long")
+        break()
+      endif()
+    endforeach()
+  endforeach()
+endforeach()
