@@ -80,24 +80,17 @@ endif()
 
 include(cmake/WallbenchPlugin.cmake)
 
-# Header-only API shared by every part (errors, particles, kernels, plugin API); installed.
-add_library(wallbench_api INTERFACE)
-add_library(wallbench::api ALIAS wallbench_api)
-target_include_directories(wallbench_api INTERFACE
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/core/include>
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/geometry/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(wallbench_api INTERFACE Eigen3::Eigen nlohmann_json::nlohmann_json Boost::headers)
-target_compile_features(wallbench_api INTERFACE cxx_std_20)
-install(TARGETS wallbench_api EXPORT wallbenchTargets)
-install(DIRECTORY core/include/wallbench geometry/include/wallbench DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-# The bundled plugins' helpers (wall markers + gather loop, run-away return) for out-of-tree plugins:
-# #include "wallbench/plugins/common/run_away_reflection.hpp".
-
-# ---- the architecture, one folder each ------------------------------------------------------------
+# ---- the layers, one folder each (docs/architecture.md "Layers") ---------------------------------
+# Each target exposes only its own include folder, so a header of a higher layer cannot be reached
+# from a lower one (tests/layering proves it):
+#   base → geometry → sdk → core → driver → app;  plugins → sdk (+ plugins/common)
+add_subdirectory(base)          # errors, plugin parameters: under everything
 add_subdirectory(geometry)      # where the wall is (CGAL stays in here)
-add_subdirectory(core)          # the fixed SPH core, the plugin API and host, the CLI
-add_subdirectory(experiments)   # comparison driver, scenarios, baselines, plots
+add_subdirectory(sdk)           # the plugin SDK: the installed ABI surface, header only
+add_subdirectory(core)          # the fixed SPH core: simulation, scenario, plugin host, outputs
+add_subdirectory(driver)        # the comparison driver: which cases run where, tables, gates
+add_subdirectory(app)           # the `wallbench` CLI, the only target linking core and driver
+add_subdirectory(experiments)   # scenarios, experimental data, baselines, plots
 
 # Every folder under plugins/ with a CMakeLists.txt is one boundary treatment.
 add_subdirectory(plugins/common)  # first: the treatments link it

@@ -13,10 +13,11 @@ function(wallbench_add_plugin)
   if(NOT ARG_NAME OR NOT ARG_SOURCES)
     message(FATAL_ERROR "wallbench_add_plugin: NAME and SOURCES are required")
   endif()
-  if(TARGET wallbench_core)  # in tree
-    set(sdk wallbench_core wallbench_plugin_common)
-  else()                      # after find_package(wallbench)
-    set(sdk wallbench::core wallbench::plugin_common)
+  # A plugin links the SDK only (docs/architecture.md "Layers"), never the core.
+  if(TARGET wallbench_sdk)  # in tree
+    set(sdk wallbench_sdk wallbench_plugin_common)
+  else()                     # after find_package(wallbench)
+    set(sdk wallbench::sdk wallbench::plugin_common)
   endif()
   set(target wallbench_plugin_${ARG_NAME})
   if(ARG_REGISTER)

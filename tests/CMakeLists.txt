@@ -4,6 +4,7 @@
 #   tests/conformance/*.cpp  the plugin-conformance harness (every plugin found)       label: conformance
 #   tests/cli/*.cpp          end-to-end runs of the `wallbench` binary                 label: cli
 #   tests/fuzz/              libFuzzer over the scenario reader, in a clang tree       label: fuzz
+#   tests/layering/          the build refuses an include across the layers            label: layering
 find_package(GTest REQUIRED)
 get_property(WALLBENCH_PLUGIN_OBJECT_LIBRARIES GLOBAL PROPERTY WALLBENCH_PLUGIN_OBJECT_LIBRARIES)
 include(GoogleTest)
@@ -16,9 +17,9 @@ set(WALLBENCH_TEST_DEFINITIONS
 
 # Fixture libraries for the plugin-host tests.
 add_library(wallbench_fixture_wrong_api MODULE fixtures/wrong_api_plugin.cpp)
-target_link_libraries(wallbench_fixture_wrong_api PRIVATE wallbench_core)
+target_link_libraries(wallbench_fixture_wrong_api PRIVATE wallbench_sdk)
 add_library(wallbench_fixture_wrong_abi MODULE fixtures/wrong_abi_plugin.cpp)
-target_link_libraries(wallbench_fixture_wrong_abi PRIVATE wallbench_core)
+target_link_libraries(wallbench_fixture_wrong_abi PRIVATE wallbench_sdk)
 add_library(wallbench_fixture_no_alias MODULE fixtures/not_a_plugin.cpp)
 set_target_properties(wallbench_fixture_wrong_api wallbench_fixture_wrong_abi wallbench_fixture_no_alias PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fixtures)
@@ -70,6 +71,9 @@ wallbench_test_suite(cli cli)
 # After the discovered tests (so it can label them): the label `long` (tests/long_tests.cmake).
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/long_tests.cmake)
 
+# The layers: a lower layer's target cannot include a higher layer's header (label layering).
+add_subdirectory(layering)
+
 # User job 2 end to end: install, build docs/examples/out_of_tree_plugin with find_package(wallbench), run it.
 add_test(NAME install.out_of_tree_plugin
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/test_out_of_tree_plugin.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
@@ -83,8 +87,8 @@ add_test(NAME fuzz.scenario_parser
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_scenario_fuzzer.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/fuzz 60)
 set_tests_properties(fuzz.scenario_parser PROPERTIES LABELS fuzz TIMEOUT 1200 SKIP_RETURN_CODE 77)
 
-# User job 3: the CI comparison gate (experiments/driver/cmake/ComparisonGate.cmake).
-include(${PROJECT_SOURCE_DIR}/experiments/driver/cmake/ComparisonGate.cmake)
+# User job 3: the CI comparison gate (driver/cmake/ComparisonGate.cmake).
+include(${PROJECT_SOURCE_DIR}/driver/cmake/ComparisonGate.cmake)
 wallbench_add_comparison_gate(WEAKENED_PLUGIN_TARGET wallbench_fixture_weakened_dynamic WEAKENED_PLUGIN_NAME dynamic
                               ENERGY_PLUGIN_TARGET wallbench_fixture_unreported_energy ENERGY_PLUGIN_NAME dynamic
                               TIMEOUT 3000)

@@ -1,7 +1,7 @@
 // wallbench: the one CLI (README.md "Command line").
 //   wallbench plugins [--json]
 //   wallbench run SCENARIO.json --boundary NAME [--out DIR] [--set key.path=value ...] [--threads N]
-//   wallbench compare SCENARIO.json [...]           (experiments/driver)
+//   wallbench compare SCENARIO.json [...]           (driver/)
 // Exit codes: 0 ok, 1 baseline check failed, 2 bad input, 3 run diverged, 4 run failed.
 #include <signal.h>
 #include <sys/prctl.h>

@@ -1,5 +1,5 @@
 # The CI comparison gate (docs/compare.md "Baselines: the CI gate"), added by tests/CMakeLists.txt:
-#     include(${PROJECT_SOURCE_DIR}/experiments/driver/cmake/ComparisonGate.cmake)
+#     include(${PROJECT_SOURCE_DIR}/driver/cmake/ComparisonGate.cmake)
 #     wallbench_add_comparison_gate(WEAKENED_PLUGIN_TARGET <a MODULE target named like a bundled plugin>
 #                                   WEAKENED_PLUGIN_NAME <that plugin's name>
 #                                   ENERGY_PLUGIN_TARGET <a MODULE target: a bundled plugin that injects energy>

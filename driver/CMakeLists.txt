@@ -1,0 +1,10 @@
+# wallbench_driver: the comparison driver above the core: runs one scenario under many plugins as
+# child processes, tabulates, plots, checks baselines. "Run one case" (core) stays separate from
+# "decide which cases run where" (here). The scenarios, data and plot script it uses live in
+# experiments/.
+file(GLOB WALLBENCH_DRIVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(wallbench_driver STATIC ${WALLBENCH_DRIVER_SOURCES})
+target_include_directories(wallbench_driver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(wallbench_driver PUBLIC wallbench_core CLI11::CLI11)
+target_compile_definitions(wallbench_driver PRIVATE WALLBENCH_EXPERIMENTS_DIR="${PROJECT_SOURCE_DIR}/experiments")
+target_compile_options(wallbench_driver PRIVATE -Wall -Wextra)
