@@ -5,7 +5,7 @@ PRESET  ?= release
 JOBS    ?= $(shell nproc)
 FUZZ_SECONDS ?= 300
 
-.PHONY: deps build compare test test-asan fuzz clean
+.PHONY: deps build compare test test-asan fuzz format clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -33,6 +33,10 @@ test-asan: deps
 # A longer run of the scenario fuzzer than the 60 s of `make test`, in the same clang tree.
 fuzz: deps
 	bash tests/fuzz/run_scenario_fuzzer.sh . $(BUILD)/fuzz $(FUZZ_SECONDS)
+
+# The house style (.clang-format) applied to every tracked C++ file; ctest style.clang_format checks it.
+format: deps
+	git ls-files '*.cpp' '*.hpp' | xargs clang-format-14 -i --style=file
 
 clean:
 	rm -rf $(BUILD) build-debug build-asan results

@@ -2,6 +2,8 @@
 //   wallbench plugins [--json]
 //   wallbench run SCENARIO.json --boundary NAME [--out DIR] [--set key.path=value ...] [--threads N]
 //   wallbench compare SCENARIO.json [...]           (driver/)
+//   wallbench check-plugin LIB [--checks ...]       (driver/: the conformance checks on one library)
+//   wallbench new-plugin NAME [--dir D]             (driver/: an out-of-tree plugin project)
 // Exit codes: 0 ok, 1 baseline check failed, 2 bad input, 3 run diverged, 4 run failed.
 #include <signal.h>
 #include <sys/prctl.h>
@@ -12,6 +14,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "wallbench/driver/check_plugin.hpp"
 #include "wallbench/driver/compare.hpp"
 #include "wallbench/driver/scheduler.hpp"
 #include "wallbench/errors.hpp"
@@ -101,6 +104,8 @@ int main(int argc, char** argv) {
   });
 
   wallbench::driver::register_compare_command(app, exit_code);
+  wallbench::driver::register_check_plugin_command(app, exit_code);
+  wallbench::driver::register_new_plugin_command(app, exit_code);
 
   try {
     app.parse(argc, argv);

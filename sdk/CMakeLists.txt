@@ -14,3 +14,4 @@ target_link_libraries(wallbench_sdk INTERFACE wallbench_base wallbench_geometry 
 set_target_properties(wallbench_sdk PROPERTIES EXPORT_NAME sdk)
 install(TARGETS wallbench_sdk EXPORT wallbenchTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+add_subdirectory(templates)

@@ -5,6 +5,7 @@
 #   tests/cli/*.cpp          end-to-end runs of the `wallbench` binary                 label: cli
 #   tests/fuzz/              libFuzzer over the scenario reader, in a clang tree       label: fuzz
 #   tests/layering/          the build refuses an include across the layers            label: layering
+#   tests/style/             clang-format, and no reference outside the project        label: style
 find_package(GTest REQUIRED)
 get_property(WALLBENCH_PLUGIN_OBJECT_LIBRARIES GLOBAL PROPERTY WALLBENCH_PLUGIN_OBJECT_LIBRARIES)
 include(GoogleTest)
@@ -55,13 +56,17 @@ function(wallbench_test_suite name label)
   endif()
   add_executable(wallbench_${name}_tests ${sources})
   target_link_libraries(wallbench_${name}_tests PRIVATE wallbench_core wallbench_geometry GTest::gtest GTest::gtest_main)
+  if(name STREQUAL "conformance")  # the checks `wallbench check-plugin` runs (driver/src/conformance.cpp)
+    target_link_libraries(wallbench_${name}_tests PRIVATE wallbench_driver)
+  endif()
   if(name STREQUAL "unit")  # the plugins' own unit tests reach their implementation, not their library
     target_link_libraries(wallbench_${name}_tests PRIVATE ${WALLBENCH_PLUGIN_OBJECT_LIBRARIES})
   endif()
   target_compile_definitions(wallbench_${name}_tests PRIVATE ${WALLBENCH_TEST_DEFINITIONS})
   target_include_directories(wallbench_${name}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   add_dependencies(wallbench_${name}_tests wallbench wallbench_fixture_wrong_api wallbench_fixture_wrong_abi wallbench_fixture_no_alias
-                   wallbench_fixture_fault_segfault wallbench_fixture_fault_throw wallbench_fixture_fault_hang)
+                   wallbench_fixture_fault_segfault wallbench_fixture_fault_throw wallbench_fixture_fault_hang
+                   wallbench_fixture_unreported_energy)
   gtest_discover_tests(wallbench_${name}_tests PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -71,13 +76,21 @@ wallbench_test_suite(cli cli)
 # After the discovered tests (so it can label them): the label `long` (tests/long_tests.cmake).
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/long_tests.cmake)
 
+# House habits (label style): every C++ file follows .clang-format; no file cites outside the project.
+foreach(_check clang_format self_contained)
+  add_test(NAME style.${_check} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/style/check_style.sh ${PROJECT_SOURCE_DIR} ${_check})
+  set_tests_properties(style.${_check} PROPERTIES LABELS style TIMEOUT 300)
+endforeach()
+
 # The layers: a lower layer's target cannot include a higher layer's header (label layering).
 add_subdirectory(layering)
 
-# User job 2 end to end: install, build docs/examples/out_of_tree_plugin with find_package(wallbench), run it.
+# User job 2 end to end from the installed package alone: the tutorial plugin of docs/examples built
+# with find_package(wallbench) and run; a project scaffolded by `new-plugin`, built, checked by
+# `check-plugin` and compared with a bundled plugin.
 add_test(NAME install.out_of_tree_plugin
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/test_out_of_tree_plugin.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(install.out_of_tree_plugin PROPERTIES LABELS install TIMEOUT 600)
+set_tests_properties(install.out_of_tree_plugin PROPERTIES LABELS install TIMEOUT 1200)
 
 # The scenario fuzzer (tests/fuzz; docs/testing.md): libFuzzer cannot link into this tree when it is
 # built by GCC, so the script configures a clang tree of its own under the build folder, builds only

@@ -450,7 +450,7 @@ void write_baseline(const std::filesystem::path& file, const std::string& scenar
           if (src[f.name].is_object() && src[f.name].contains(side)) band[side] = ordered(src[f.name][side]);
         e[f.name] = src[f.name].is_object() ? band : ordered(src[f.name]);
       }
-      for (const std::string flat : {std::string("max_abs_") + f.name, std::string("max_") + f.name,
+      for (const std::string& flat : {std::string("max_abs_") + f.name, std::string("max_") + f.name,
                                      std::string("min_") + f.name})
         if (src.contains(flat)) e[flat] = ordered(src[flat]);
     }

@@ -21,14 +21,12 @@
 
 #include "wallbench/driver/baseline.hpp"
 #include "wallbench/driver/cases.hpp"
+#include "wallbench/driver/installed_files.hpp"
 #include "wallbench/driver/report.hpp"
 #include "wallbench/driver/scheduler.hpp"
 #include "wallbench/errors.hpp"
 #include "wallbench/scenario.hpp"
 
-#ifndef WALLBENCH_EXPERIMENTS_DIR
-#define WALLBENCH_EXPERIMENTS_DIR ""
-#endif
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -219,16 +217,7 @@ std::string dx_label(double dx) {
 
 fs::path find_plot_script() {
   if (const char* env = std::getenv("WALLBENCH_PLOT_SCRIPT")) return env;
-  // The copy installed beside this executable first: an installed `compare` must not run a
-  // script from the source tree it was built from (which may have changed or gone).
-  std::vector<fs::path> candidates;
-  const fs::path exe_dir = fs::path(self_executable()).parent_path();
-  candidates.push_back(exe_dir / ".." / "share" / "wallbench" / "experiments" / "plots" / "plot_comparison.py");
-  if (std::string(WALLBENCH_EXPERIMENTS_DIR).size())
-    candidates.push_back(fs::path(WALLBENCH_EXPERIMENTS_DIR) / "plots" / "plot_comparison.py");
-  for (const auto& c : candidates)
-    if (fs::exists(c)) return c;
-  return {};
+  return find_installed_file("experiments/plots/plot_comparison.py");
 }
 
 void make_plots(const fs::path& out_dir) {

@@ -19,7 +19,7 @@ Description
             ξ_{k+1} = ξ_k + Δ/√(1 + f'(ξ_k)²),   ξ_1 = −w (the left end)                  (eq. 5.13)
         plus points every ≤ Δ along the lid.
 
-    Two wall actions (the dissertation's condition is "purely geometric"; the issue adds a
+    Two wall actions (the dissertation's condition is "purely geometric"; wallbench adds a
     repulsive term along the analytic normal):
     1. Repulsive term (stage "wall terms"), Monaghan's (2005) boundary-force profile applied to the
        distance y to the analytic wall along its analytic normal n:

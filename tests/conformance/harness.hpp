@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "test_support.hpp"
+#include "wallbench/driver/conformance.hpp"
 #include "wallbench/host/plugin_host.hpp"
 #include "wallbench/scenario.hpp"
 
@@ -52,50 +53,17 @@ inline std::shared_ptr<LoadedPlugin> plugin(const std::string& name) { return ho
 
 // ---- bounds ------------------------------------------------------------------------------------
 
-inline const json& bounds_file() {
-  static const json j = [] {
-    const fs::path file = fs::path(WALLBENCH_SOURCE_DIR) / "tests" / "conformance" / "bounds.json";
-    std::ifstream in(file);
-    if (!in) return json::object();
-    return json::parse(in, nullptr, true, /*ignore_comments=*/true);
-  }();
-  return j;
+// tests/conformance/bounds.json, read by the same code as `wallbench check-plugin`
+// (driver/include/wallbench/driver/conformance.hpp): the plugin's bound for a key, else "default".
+inline const driver::conformance::Bounds& bounds() {
+  static const driver::conformance::Bounds b =
+      driver::conformance::Bounds::read(fs::path(WALLBENCH_SOURCE_DIR) / "tests" / "conformance" / "bounds.json");
+  return b;
 }
-
-// The plugin's recorded bound for `key`, else the "default" entry. Returns NaN (and the test fails)
-// when neither exists: every check must have a stated bound.
-struct Bound {
-  double value = NAN;
-  std::string source;  // "dynamic" or "default"
-};
-// A figure of the geometry family, "family_<case>_<figure>", falls back to "family_<figure>" (one
-// bound for every case unless the case records its own): plugin's exact key, plugin's family key,
-// default's exact key, default's family key.
-inline std::string family_generic_key(const std::string& key) {
-  if (key.rfind("family_", 0) != 0) return "";
-  for (const char* figure : {"escaped_total", "crossed_particles"}) {
-    const std::string suffix = std::string("_") + figure;
-    if (key.size() > suffix.size() && key.compare(key.size() - suffix.size(), suffix.size(), suffix) == 0)
-      return std::string("family_") + figure;
-  }
-  return "";
-}
-inline Bound bound_for(const std::string& name, const std::string& key) {
-  const json& b = bounds_file();
-  const std::string generic = family_generic_key(key);
-  for (const std::string& who : {name, std::string("default")})
-    for (const std::string& k : {key, generic})
-      if (!k.empty() && b.contains(who) && b.at(who).contains(k) && b.at(who).at(k).is_number())
-        return {b.at(who).at(k).get<double>(), who + (k == key ? "" : " " + k)};
-  return {};
-}
-inline bool flag_for(const std::string& name, const std::string& key, bool fallback) {
-  const json& b = bounds_file();
-  if (b.contains(name) && b.at(name).contains(key) && b.at(name).at(key).is_boolean()) return b.at(name).at(key).get<bool>();
-  if (b.contains("default") && b.at("default").contains(key) && b.at("default").at(key).is_boolean())
-    return b.at("default").at(key).get<bool>();
-  return fallback;
-}
+inline const json& bounds_file() { return bounds().data(); }
+using Bound = driver::conformance::Bound;
+inline Bound bound_for(const std::string& name, const std::string& key) { return bounds().bound_for(name, key); }
+inline bool flag_for(const std::string& name, const std::string& key, bool fallback) { return bounds().flag_for(name, key, fallback); }
 
 inline std::string today() {
   const std::time_t t = std::time(nullptr);
@@ -209,5 +177,26 @@ class Workdir {
   fs::path dir_;
 };
 
+
+// Runs one of the checks `wallbench check-plugin` runs (driver/src/conformance.cpp) on the
+// discovered library of `name`: every figure is recorded and must pass, every problem fails.
+inline void expect_check(const std::string& name, const std::string& check) {
+  Workdir wd(name + "_" + check);
+  driver::conformance::CheckContext ctx;
+  ctx.wallbench_exe = test::wallbench_cli();
+  ctx.plugin_library = plugin(name)->path();
+  ctx.plugin_name = name;
+  ctx.experiments_dir = fs::path(test::source_dir()) / "experiments";
+  ctx.work_dir = wd.path();
+  ctx.bounds = bounds();
+  const auto r = driver::conformance::run_check(check, ctx);
+  for (const auto& f : r.figures) {
+    record(name, f.key, f.value, r.command);
+    EXPECT_TRUE(f.passed) << name << ": " << f.message << " (command: " << r.command << ")";
+  }
+  for (const auto& note : r.notes) std::cout << "[conformance] " << name << " " << check << ": " << note << std::endl;
+  for (const auto& problem : r.problems) ADD_FAILURE() << name << " " << check << ": " << problem << " (command: " << r.command << ")";
+  EXPECT_TRUE(r.passed());
+}
 
 }  // namespace wallbench::conformance

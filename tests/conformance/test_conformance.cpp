@@ -1,7 +1,9 @@
 // The plugin-conformance harness (tests/conformance/README.md): every wall-treatment plugin
 // the host finds — the bundled folder and every folder on WALLBENCH_PLUGIN_PATH — goes through the
 // same checks, one TEST_P per check, instantiated over the discovered plugin names (test name =
-// plugin name), so a new plugin is tested the moment its library exists.
+// plugin name), so a new plugin is tested the moment its library exists. Checks 1, 2, 3 and 5
+// are the ones `wallbench check-plugin` runs on any library (driver/src/conformance.cpp, run
+// here through expect_check); 4, 6 and 7 need the core in-process.
 //
 //   1. Info       loads; name/version/API version/summary/reference; every parameter has a unit and a
 //                 description; an unknown parameter is rejected naming the known ones; defaults create.
@@ -43,45 +45,15 @@
 
 using namespace wallbench;
 using namespace wallbench::conformance;
+using wallbench::driver::conformance::corner_angle;
+using wallbench::driver::conformance::impact_scenario;
+using wallbench::driver::conformance::kImpactSpeed;
 namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
 
-// 2√(gH) for H = 1 m: the surge-front speed scale of a 1 m dam break (Ritter), the impact speed.
 constexpr double kG = 9.81;
-const double kImpactSpeed = 2.0 * std::sqrt(kG * 1.0);                   // 6.264 m/s
-
-// A box 2 m wide and 1.5 m high, gravity on, the fluid block's top at y = 1 m: so the fall height H
-// the core and the plugins derive (c0 = 10 sqrt(2 g H), Lennard-Jones D = 5 g H, ...) is exactly 1 m,
-// as in the tank the impact speed refers to. The lone particle (or blob) is at rho0 and carries
-// no pressure of its own: what stops it is the wall treatment alone.
-json impact_scenario(const std::string& case_name, double x0, double y0, double x1, double y1, double vx, double vy) {
-  return {{"name", case_name},
-          {"description", "conformance: fluid thrown at a wall at 2 sqrt(g H), H = 1 m"},
-          {"container", {{"type", "box"}, {"width", 2.0}, {"height", 1.5}, {"origin", {0.0, 0.0}}}},
-          {"fluid", {{{"min", {x0, y0}}, {"max", {x1, y1}}, {"velocity", {vx, vy}}}}},
-          {"resolution", {{"dx", 0.05}, {"h_over_dx", 1.3}}},
-          {"physics", {{"rho0", 1000.0}, {"gravity", {0.0, -kG}}, {"kernel", "wendland_c2"},
-                       {"alpha", 0.1}, {"beta", 0.0}, {"hydrostatic_initial_density", false}}},
-          {"time", {{"end", 0.6}, {"cfl", 0.25}, {"series_interval", 0.002}}},
-          {"boundary", {{"name", "dynamic"}}}};
-}
-
-// Downward launch angle (rad) at which a ballistic particle leaving (x0, y0) at `speed` passes through
-// the lower-right corner (2, 0) of the impact box (bisection; y at x = 2 falls monotonically with it).
-double corner_angle(double x0, double y0, double speed) {
-  auto y_at_wall = [&](double a) {
-    const double t = (2.0 - x0) / (speed * std::cos(a));
-    return y0 - speed * std::sin(a) * t - 0.5 * kG * t * t;
-  };
-  double lo = 0.0, hi = 1.2;
-  for (int k = 0; k < 60; ++k) {
-    const double mid = 0.5 * (lo + hi);
-    (y_at_wall(mid) > 0 ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
-}
 
 // ---- the suite ---------------------------------------------------------------------------------
 
@@ -91,132 +63,16 @@ class Conformance : public ::testing::TestWithParam<std::string> {
 };
 
 // 1. ----------------------------------------------------------------------------------------------
-TEST_P(Conformance, Info) {
-  const auto p = plugin(name());
-  ASSERT_TRUE(p);
-  const PluginInfo& info = p->info();
-  EXPECT_EQ(info.name, name());
-  EXPECT_EQ(p->api_version(), WALLBENCH_PLUGIN_API_VERSION);
-  EXPECT_FALSE(info.version.empty()) << "the plugin reports no version";
-  EXPECT_FALSE(info.summary.empty()) << "the plugin reports no summary line";
-  EXPECT_GE(info.reference.size(), 20u) << "the plugin's reference is empty or not a citation: '" << info.reference << "'";
-  std::set<std::string> seen;
-  for (const auto& spec : info.parameters) {
-    EXPECT_FALSE(spec.name.empty());
-    EXPECT_TRUE(seen.insert(spec.name).second) << "parameter '" << spec.name << "' declared twice";
-    EXPECT_FALSE(spec.unit.empty()) << "parameter '" << spec.name << "' has no unit (use \"1\" for dimensionless)";
-    EXPECT_FALSE(spec.description.empty()) << "parameter '" << spec.name << "' has no description";
-    EXPECT_TRUE(spec.default_value.is_number() || spec.default_value.is_string() || spec.default_value.is_boolean())
-        << "parameter '" << spec.name << "' has a default that is not a number, string or bool: " << spec.default_value.dump();
-  }
-  // A declared container limit is a real angle and says why (it is printed with every refusal).
-  const ContainerSupport& cs = info.containers;
-  EXPECT_GE(cs.min_corner_angle_deg, 0.0);
-  EXPECT_LT(cs.min_corner_angle_deg, 180.0) << "a corner sharper than 180° excludes every convex corner: declare it as such";
-  if (cs.min_corner_angle_deg > 0.0 || !cs.reentrant_corners)
-    EXPECT_GE(cs.limitation.size(), 20u) << "a container limit needs its reason: '" << cs.limitation << "'";
-  const auto d = p->describe();
-  for (const char* key : {"name", "version", "api_version", "summary", "reference", "path", "parameters", "containers"})
-    EXPECT_TRUE(d.contains(key)) << "describe() lacks '" << key << "'";
-
-  // An unknown parameter is an error that names it and every known parameter.
-  const std::string bogus = "no_such_parameter_for_conformance";
-  try {
-    ParameterSet::resolve(info.parameters, {{bogus, 1.0}}, "conformance.json: /boundary/params");
-    ADD_FAILURE() << "an unknown parameter was accepted";
-  } catch (const InputError& e) {
-    const std::string msg = e.what();
-    EXPECT_NE(msg.find(bogus), std::string::npos) << msg;
-    for (const auto& spec : info.parameters) EXPECT_NE(msg.find(spec.name), std::string::npos) << "does not name '" << spec.name << "': " << msg;
-  }
-
-  // Defaults create a treatment whose stages are known flags.
-  std::shared_ptr<BoundaryTreatment> t;
-  ASSERT_NO_THROW(t = p->create(ParameterSet::defaults(info.parameters)));
-  ASSERT_TRUE(t);
-  const unsigned known = kStageWallParticles | kStageAdvanceWall | kStageWallTerms | kStageConstraint | kStageTimeStep;
-  EXPECT_EQ(t->stages() & ~known, 0u) << "unknown stage bits " << std::hex << t->stages();
-  EXPECT_NO_THROW((void)t->save_state());
-
-  // The CLI lists it.
-  const auto listed = test::run_command(quote(test::wallbench_cli()) + " plugins --json --plugin-path " + quote(p->path().parent_path().string()));
-  EXPECT_EQ(listed.exit_code, 0) << listed.output;
-  EXPECT_NE(listed.output.find("\"" + name() + "\""), std::string::npos) << listed.output;
-}
+// Loading, info, parameters, stages, the CLI listing (driver/src/conformance.cpp check_info).
+TEST_P(Conformance, Info) { expect_check(name(), "info"); }
 
 // 2. ----------------------------------------------------------------------------------------------
-TEST_P(Conformance, Hydrostatic) {
-  Workdir wd(name() + "_hydrostatic");
-  const std::vector<std::string> sets = {"resolution.dx=0.05"};
-  const auto scenario = fs::path(test::source_dir()) / "experiments" / "hydrostatic.json";
-  const auto r = run_cli(name(), scenario, wd.path() / "out", sets);
-  const std::string cmd = short_command(name(), "experiments/hydrostatic.json", sets);
-  ASSERT_EQ(r.result.exit_code, 0) << r.command << "\n" << r.result.output;
-  ASSERT_EQ(r.summary.value("status", ""), "ok") << r.summary.dump(2);
-  const double escaped = number_at(r.summary, "/penetration/escaped_total"_json_pointer);
-  const double outside = number_at(r.summary, "/penetration/outside_max"_json_pointer);
-  const auto field = [&](const char* key) { return number_at(r.summary, json::json_pointer(std::string("/validation/hydrostatic_field/") + key)); };
-  record(name(), "hydrostatic_escaped_total", escaped, cmd);
-  // A tank at rest: no particle may ever be outside, and none may even cross before a correction,
-  // for every treatment (not a per-plugin bound).
-  EXPECT_EQ(escaped, 0) << cmd;
-  EXPECT_EQ(outside, 0) << cmd;
-  EXPECT_EQ(number_at(r.summary, "/penetration/crossings"_json_pointer), 0) << cmd;
-  // The field (docs/metrics.md "Hydrostatic field"): the wall load is momentum balance, the same
-  // ~1 % for every method; the interior profile is the method's field error; the first row next
-  // to the wall is the near-wall anomaly, bounded per plugin at its measured value.
-  check_bound(name(), "hydrostatic_wall_load_rel_error", std::abs(field("wall_load_rel_error")), cmd);
-  check_bound(name(), "hydrostatic_intercept_rel_error", std::abs(field("intercept_rel_error")), cmd);
-  check_bound(name(), "hydrostatic_slope_rel_error", std::abs(field("slope_rel_error")), cmd);
-  check_bound(name(), "hydrostatic_near_wall_row_anomaly", std::abs(field("near_wall_row_anomaly")), cmd);
-  check_bound(name(), "hydrostatic_spurious_speed_over_sqrt_gH",
-              number_at(r.summary, "/validation/spurious_velocity/max_over_sqrt_gH"_json_pointer), cmd);
-  check_bound(name(), "hydrostatic_energy_residual_max_rel", number_at(r.summary, "/drift/energy_residual_max_rel"_json_pointer), cmd);
-}
-
-// 3. ----------------------------------------------------------------------------------------------
-// One particle thrown horizontally from (1.025, 0.975) hits the right wall at t ≈ 0.16 s at 6.26 m/s
-// (and then, after a rebound, the bottom at about √(2gH) = 4.4 m/s vertically); a 4×4 blob the same;
-// one particle aimed (ballistically) at the lower-right corner arrives there at 7.6 m/s. 0.6 s.
-void impact(const std::string& name, const std::string& case_name, const json& scenario_json) {
-  Workdir wd(name + "_" + case_name);
-  const auto file = test::write_json(wd.path() / (case_name + ".json"), scenario_json);
-  const auto r = run_cli(name, file, wd.path() / "out", {});
-  const std::string cmd = "wallbench run <" + case_name + " scenario of tests/conformance/test_conformance.cpp> --boundary " + name + " --threads 1";
-  ASSERT_EQ(r.result.exit_code, 0) << r.command << "\n" << r.result.output;
-  ASSERT_EQ(r.summary.value("status", ""), "ok") << r.summary.dump(2);
-  const double escaped = number_at(r.summary, "/penetration/escaped_total"_json_pointer);
-  const std::string key = case_name + "_escaped_total";
-  // A plugin that returns run-away particles (plugins/common/run_away_reflection.hpp) says how often
-  // it did: recorded next to the escapes, so that a zero count is never mistaken for an untouched run.
-  const auto returns = "/boundary_summary/run_away_reflections"_json_pointer;
-  const double crossings = number_at(r.summary, "/penetration/crossings"_json_pointer);
-  check_bound(name, case_name + "_crossings", crossings, cmd);
-  if (r.summary.contains(returns)) {
-    check_bound(name, case_name + "_run_away_reflections", number_at(r.summary, returns), cmd);
-    // Every return is a particle that ended a step outside: the core, which counts before any
-    // correction, must have seen each one (and nothing the plugin did can lower the count).
-    EXPECT_GE(crossings, number_at(r.summary, returns)) << name << ": the core saw fewer crossings than the plugin returned";
-  }
-  check_bound(name, case_name + "_crossed_particles", number_at(r.summary, "/penetration/crossed_particles"_json_pointer), cmd);
-  check_escape_bound(name, key, escaped, cmd);
-}
-
-TEST_P(Conformance, ImpactSingleParticle) {
-  const double dx = 0.05;
-  impact(name(), "impact_single", impact_scenario("impact_single", 1.0, 1.0 - dx, 1.0 + dx, 1.0, kImpactSpeed, 0.0));
-}
-
-TEST_P(Conformance, ImpactBlob) {
-  const double dx = 0.05;  // 4 × 4 particles, leading edge at x = 1
-  impact(name(), "impact_blob", impact_scenario("impact_blob", 1.0 - 4 * dx, 1.0 - 4 * dx, 1.0, 1.0, kImpactSpeed, 0.0));
-}
-
-TEST_P(Conformance, ImpactCorner) {
-  const double dx = 0.05, a = corner_angle(1.0 + 0.5 * dx, 1.0 - 0.5 * dx, kImpactSpeed);
-  impact(name(), "impact_corner",
-         impact_scenario("impact_corner", 1.0, 1.0 - dx, 1.0 + dx, 1.0, kImpactSpeed * std::cos(a), -kImpactSpeed * std::sin(a)));
-}
+// The tank at rest, and the three impacts (driver/src/conformance.cpp: check_hydrostatic,
+// check_impact; what they run and assert: tests/conformance/README.md).
+TEST_P(Conformance, Hydrostatic) { expect_check(name(), "hydrostatic"); }
+TEST_P(Conformance, ImpactSingleParticle) { expect_check(name(), "impact_single"); }
+TEST_P(Conformance, ImpactBlob) { expect_check(name(), "impact_blob"); }
+TEST_P(Conformance, ImpactCorner) { expect_check(name(), "impact_corner"); }
 
 // 4. ----------------------------------------------------------------------------------------------
 // A 0.5 m × 1 m column centred in the 2nP well (n = 36, α = β = 1, scale 1 m: 2.0 m wide at 1 m,
@@ -318,24 +174,8 @@ TEST_P(Conformance, Symmetry) {
 }
 
 // 5. ----------------------------------------------------------------------------------------------
-TEST_P(Conformance, EnergyLedger) {
-  Workdir wd(name() + "_energy");
-  const std::vector<std::string> sets = {"resolution.dx=0.05", "time.end=0.6"};
-  const auto scenario = fs::path(test::source_dir()) / "experiments" / "dam_break.json";
-  const auto r = run_cli(name(), scenario, wd.path() / "out", sets);
-  const std::string cmd = short_command(name(), "experiments/dam_break.json", sets);
-  ASSERT_EQ(r.result.exit_code, 0) << r.command << "\n" << r.result.output;
-  ASSERT_EQ(r.summary.value("status", ""), "ok") << r.summary.dump(2);
-  check_bound(name(), "dam_break_escaped_total", number_at(r.summary, "/penetration/escaped_total"_json_pointer), cmd);
-  check_bound(name(), "energy_residual_rel", std::abs(number_at(r.summary, "/drift/energy_residual_rel"_json_pointer)), cmd);
-  check_bound(name(), "energy_residual_max_rel", number_at(r.summary, "/drift/energy_residual_max_rel"_json_pointer), cmd);
-  // The fair start (docs/core.md): from release to t = 0.1 s the wall does at most what its own
-  // settled standoff stores, and no jet is thrown up a wall at release.
-  ASSERT_EQ(r.summary.value("/fair_start/settle/enabled"_json_pointer, false), true) << "the dam break must settle before release";
-  check_bound(name(), "dam_break_early_wall_work_abs_rel", std::abs(number_at(r.summary, "/fair_start/early/wall_work_rel"_json_pointer)), cmd);
-  check_bound(name(), "dam_break_early_top_rise_over_dx", number_at(r.summary, "/fair_start/early/top_rise_over_dx"_json_pointer), cmd);
-  check_bound(name(), "dam_break_crossings", number_at(r.summary, "/penetration/crossings"_json_pointer), cmd);
-}
+// The dam break's energy ledger and fair start (driver/src/conformance.cpp check_energy_ledger).
+TEST_P(Conformance, EnergyLedger) { expect_check(name(), "energy_ledger"); }
 
 // 6. ----------------------------------------------------------------------------------------------
 // The dam break (dx = 0.05) to 0.4 s, checkpointed at the first step past 0.2 s (the CLI's rule for

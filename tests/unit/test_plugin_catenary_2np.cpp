@@ -5,7 +5,8 @@
 //   - the Newton projection onto the curve is a true closest point, to round-off;
 //   - the constraint returns a particle placed outside to strictly inside, normal velocity × (−e);
 //   - on a box (and a rotated box) the plugin fits a 2nP well and says so (approximated_container).
-// Tolerances: the gap bound 1.05Δ is the issue's; the normal check's 1e-7 is the central-difference
+// Tolerances: the gap bound 1.05Δ is the refill's target spacing Δ (eq. 5.13: gaps ≤ Δ) with 5 %
+// allowed over it (the test prints the largest gap/Δ measured); the normal check's 1e-7 is the central-difference
 // truncation error (h_fd² f'''/6 relative) at h_fd = 1e-6 m; "round-off" is a few ulps of the scale.
 #include <gtest/gtest.h>
 

@@ -1,0 +1,155 @@
+// `wallbench check-plugin LIB [--checks ...] [--bounds FILE] [--out DIR]` (check_plugin.hpp).
+#include "wallbench/driver/check_plugin.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "wallbench/driver/conformance.hpp"
+#include "wallbench/driver/installed_files.hpp"
+#include "wallbench/driver/scheduler.hpp"
+#include "wallbench/errors.hpp"
+#include "wallbench/host/plugin_host.hpp"
+#include "wallbench/run_case.hpp"
+
+namespace wallbench::driver {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+namespace cf = conformance;
+
+namespace {
+
+struct CheckOptions {
+  std::string library;
+  std::vector<std::string> checks;
+  std::string bounds;
+  std::string out;
+  double case_timeout = 600.0;
+};
+
+std::string format(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+json to_json(const cf::CheckResult& r) {
+  json figures = json::array();
+  for (const auto& f : r.figures)
+    figures.push_back({{"key", f.key}, {"value", f.value}, {"kind", f.kind}, {"bound", f.bound.found() ? json(f.bound.value) : json()},
+                       {"bound_source", f.bound.source}, {"passed", f.passed}, {"message", f.message}});
+  return {{"check", r.check}, {"passed", r.passed()}, {"command", r.command}, {"elapsed_s", r.elapsed_s},
+          {"figures", figures}, {"problems", r.problems}, {"notes", r.notes}};
+}
+
+void print(const cf::CheckResult& r, const std::string& plugin) {
+  for (const auto& f : r.figures) {
+    std::printf("[check] %s %s = %s", plugin.c_str(), f.key.c_str(), format(f.value).c_str());
+    if (f.bound.found()) std::printf("  (%s %s from '%s')", f.kind == "at_least" ? "at least" : "bound", format(f.bound.value).c_str(),
+                                     f.bound.source.c_str());
+    std::printf("  %s\n", f.passed ? "ok" : ("FAIL: " + f.message).c_str());
+  }
+  for (const auto& n : r.notes) std::printf("[check] %s %s: %s\n", plugin.c_str(), r.check.c_str(), n.c_str());
+  for (const auto& p : r.problems) std::printf("[check] %s %s: FAIL: %s\n", plugin.c_str(), r.check.c_str(), p.c_str());
+  std::printf("[check] %-14s %s  (%.1f s)\n", r.check.c_str(), r.passed() ? "passed" : "FAILED", r.elapsed_s);
+  std::fflush(stdout);
+}
+
+int check_plugin(const CheckOptions& o) {
+  const fs::path library = fs::absolute(o.library);
+  std::error_code ec;
+  if (!fs::is_regular_file(library, ec))
+    throw InputError(o.library, fs::exists(library, ec) ? "is not a file" : "does not exist",
+                     "give the path of a plugin library, e.g. build/libwallbench_my_wall.so");
+  const auto plugin = PluginHost::load(library);  // InputError (exit 2) when it is not a wallbench plugin of this API
+
+  cf::CheckContext ctx;
+  ctx.wallbench_exe = self_executable();
+  ctx.plugin_library = library;
+  ctx.plugin_name = plugin->info().name;
+  ctx.case_timeout_s = o.case_timeout;
+  ctx.experiments_dir = find_installed_file("experiments");
+  if (ctx.experiments_dir.empty() || !fs::exists(ctx.experiments_dir / "dam_break.json"))
+    throw InputError("check-plugin", "cannot find the scenarios (share/wallbench/experiments beside the executable)",
+                     "run the installed wallbench, or the one of a build tree");
+  const fs::path installed_bounds = find_installed_file("conformance/bounds.json", "tests/conformance/bounds.json");
+  if (installed_bounds.empty())
+    throw InputError("check-plugin", "cannot find conformance/bounds.json (share/wallbench beside the executable)",
+                     "reinstall wallbench, or give --bounds FILE with a \"default\" entry");
+  ctx.bounds = cf::Bounds::read(installed_bounds);
+  if (!ctx.bounds.data().contains("default") || !ctx.bounds.data().at("default").is_object())
+    throw InputError(installed_bounds.string() + ": /default", "is missing: it holds the bound of every plugin without its own",
+                     "reinstall wallbench");
+  if (!o.bounds.empty()) ctx.bounds.merge(cf::Bounds::read(o.bounds));
+
+  std::vector<std::string> checks = o.checks;
+  if (checks.empty() || (checks.size() == 1 && checks[0] == "all")) checks = cf::check_names();
+  for (const auto& c : checks)
+    if (std::find(cf::check_names().begin(), cf::check_names().end(), c) == cf::check_names().end()) {
+      std::string known;
+      for (const auto& k : cf::check_names()) known += (known.empty() ? "" : ", ") + k;
+      throw InputError("--checks", "no check named '" + c + "'", "use 'all' or a comma-separated list of: " + known);
+    }
+
+  const bool keep = !o.out.empty();
+  ctx.work_dir = keep ? fs::absolute(o.out) : fs::temp_directory_path() / ("wallbench_check_" + std::to_string(::getpid()));
+  fs::create_directories(ctx.work_dir);
+  std::printf("[check] %s %s (%s), bounds from %s%s\n", ctx.plugin_name.c_str(), plugin->info().version.c_str(), library.c_str(),
+              installed_bounds.c_str(), o.bounds.empty() ? "" : (" + " + o.bounds).c_str());
+  std::fflush(stdout);
+
+  StopSignalGuard stop_guard;  // Ctrl-C stops the running case, not leaves it orphaned
+  json report = {{"plugin", ctx.plugin_name}, {"version", plugin->info().version}, {"library", library.string()},
+                 {"bounds_files", json::array()}, {"checks", json::array()}};
+  for (const auto& f : ctx.bounds.files()) report["bounds_files"].push_back(fs::absolute(f).string());
+  bool all_passed = true;
+  for (const auto& c : checks) {
+    if (g_stop_signal) break;
+    const auto r = cf::run_check(c, ctx);
+    print(r, ctx.plugin_name);
+    report["checks"].push_back(to_json(r));
+    all_passed = all_passed && r.passed();
+  }
+  const bool interrupted = g_stop_signal != 0;
+  report["passed"] = all_passed && !interrupted;
+  report["complete"] = !interrupted;
+  if (keep) {
+    const fs::path file = ctx.work_dir / "check.json";
+    const fs::path tmp = ctx.work_dir / "check.json.tmp";
+    std::ofstream(tmp) << report.dump(2) << '\n';
+    fs::rename(tmp, file);
+    std::printf("[check] wrote %s\n", file.c_str());
+  } else if (all_passed) {
+    fs::remove_all(ctx.work_dir, ec);
+  } else {
+    std::printf("[check] kept %s for inspection\n", ctx.work_dir.c_str());
+  }
+  std::printf("[check] %s: %s\n", ctx.plugin_name.c_str(), interrupted ? "INTERRUPTED" : all_passed ? "all checks passed" : "FAILED");
+  if (interrupted) return kExitFailed;
+  return all_passed ? kExitOk : 1;  // 1: as compare's failed gate
+}
+
+}  // namespace
+
+void register_check_plugin_command(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<CheckOptions>();
+  CLI::App* cmd = app.add_subcommand("check-plugin", "Run the conformance checks on one plugin library (exit 1 when one fails)");
+  cmd->add_option("library", o->library, "the plugin library, e.g. build/libwallbench_my_wall.so")->required();
+  cmd->add_option("--checks", o->checks, "comma-separated checks (default all): info, hydrostatic, impact_single, impact_blob, "
+                                         "impact_corner, energy_ledger, resume")
+      ->delimiter(',');
+  cmd->add_option("--bounds", o->bounds, "a bounds file (format of the installed conformance/bounds.json) whose entries "
+                                         "replace the installed ones key by key");
+  cmd->add_option("--out", o->out, "keep every run and write check.json here (default: a temporary folder, removed when all pass)");
+  cmd->add_option("--case-timeout", o->case_timeout, "wall-clock limit per run in s (default 600)");
+  cmd->callback([o, &exit_code] { exit_code = check_plugin(*o); });
+}
+
+}  // namespace wallbench::driver

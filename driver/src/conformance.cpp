@@ -1,0 +1,470 @@
+// The conformance checks shared by `wallbench check-plugin` and tests/conformance
+// (conformance.hpp; what each check runs and asserts: tests/conformance/README.md).
+#include "wallbench/driver/conformance.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "wallbench/driver/scheduler.hpp"
+#include "wallbench/errors.hpp"
+#include "wallbench/host/plugin_host.hpp"
+#include "wallbench/parameters.hpp"
+
+namespace wallbench::driver::conformance {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+// ---- bounds ------------------------------------------------------------------------------------
+
+Bounds Bounds::read(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in)
+    throw InputError(file.string(), "cannot be read", "give a bounds file in the format of tests/conformance/bounds.json (--bounds FILE)");
+  Bounds b;
+  try {
+    b.data_ = json::parse(in, nullptr, true, /*ignore_comments=*/true);
+  } catch (const json::parse_error& e) {
+    throw InputError(file.string(), std::string("is not valid JSON: ") + e.what(), "fix the syntax at the byte named");
+  }
+  if (!b.data_.is_object())
+    throw InputError(file.string(), "must be a JSON object of plugin entries", "see tests/conformance/bounds.json for the format");
+  b.files_.push_back(file);
+  return b;
+}
+
+void Bounds::merge(const Bounds& overlay) {
+  for (const auto& [who, entry] : overlay.data_.items()) {
+    if (!entry.is_object()) continue;
+    json& mine = data_[who];
+    if (!mine.is_object()) mine = json::object();
+    for (const auto& [key, value] : entry.items()) mine[key] = value;
+  }
+  files_.insert(files_.end(), overlay.files_.begin(), overlay.files_.end());
+}
+
+namespace {
+
+// A figure of the geometry family, "family_<case>_<figure>", falls back to "family_<figure>" (one
+// bound for every case unless the case records its own).
+std::string family_generic_key(const std::string& key) {
+  if (key.rfind("family_", 0) != 0) return "";
+  for (const char* figure : {"escaped_total", "crossed_particles"}) {
+    const std::string suffix = std::string("_") + figure;
+    if (key.size() > suffix.size() && key.compare(key.size() - suffix.size(), suffix.size(), suffix) == 0)
+      return std::string("family_") + figure;
+  }
+  return "";
+}
+
+}  // namespace
+
+// The plugin's exact key, the plugin's family key, default's exact key, default's family key.
+Bound Bounds::bound_for(const std::string& plugin, const std::string& key) const {
+  const std::string generic = family_generic_key(key);
+  for (const std::string& who : {plugin, std::string("default")})
+    for (const std::string& k : {key, generic})
+      if (!k.empty() && data_.contains(who) && data_.at(who).is_object() && data_.at(who).contains(k) &&
+          data_.at(who).at(k).is_number())
+        return {data_.at(who).at(k).get<double>(), who + (k == key ? "" : " " + k)};
+  return {};
+}
+
+bool Bounds::flag_for(const std::string& plugin, const std::string& key, bool fallback) const {
+  for (const std::string& who : {plugin, std::string("default")})
+    if (data_.contains(who) && data_.at(who).is_object() && data_.at(who).contains(key) && data_.at(who).at(key).is_boolean())
+      return data_.at(who).at(key).get<bool>();
+  return fallback;
+}
+
+bool CheckResult::passed() const {
+  if (!problems.empty()) return false;
+  for (const auto& f : figures)
+    if (!f.passed) return false;
+  return true;
+}
+
+// ---- the impact scenarios ----------------------------------------------------------------------
+
+// Bisection: y at x = 2 falls monotonically with the angle.
+double corner_angle(double x0, double y0, double speed) {
+  constexpr double g = kImpactGravity;
+  auto y_at_wall = [&](double a) {
+    const double t = (2.0 - x0) / (speed * std::cos(a));
+    return y0 - speed * std::sin(a) * t - 0.5 * g * t * t;
+  };
+  double lo = 0.0, hi = 1.2;
+  for (int k = 0; k < 60; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (y_at_wall(mid) > 0 ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+// The lone particle (or blob) is at rho0 and carries no pressure of its own: what stops it is the
+// wall treatment alone.
+json impact_scenario(const std::string& case_name, double x0, double y0, double x1, double y1, double vx, double vy) {
+  return {{"name", case_name},
+          {"description", "conformance: fluid thrown at a wall at 2 sqrt(g H), H = 1 m"},
+          {"container", {{"type", "box"}, {"width", 2.0}, {"height", 1.5}, {"origin", {0.0, 0.0}}}},
+          {"fluid", {{{"min", {x0, y0}}, {"max", {x1, y1}}, {"velocity", {vx, vy}}}}},
+          {"resolution", {{"dx", kImpactDx}, {"h_over_dx", 1.3}}},
+          {"physics", {{"rho0", 1000.0}, {"gravity", {0.0, -kImpactGravity}}, {"kernel", "wendland_c2"},
+                       {"alpha", 0.1}, {"beta", 0.0}, {"hydrostatic_initial_density", false}}},
+          {"time", {{"end", 0.6}, {"cfl", 0.25}, {"series_interval", 0.002}}},
+          {"boundary", {{"name", "dynamic"}}}};
+}
+
+// One particle thrown horizontally from (1.025, 0.975) hits the right wall at t ≈ 0.16 s at
+// 6.26 m/s (then, after a rebound, the bottom at about √(2gH) = 4.4 m/s); a 4×4 blob the same;
+// one particle aimed ballistically at the lower-right corner arrives there at 7.6 m/s.
+json impact_case(const std::string& check) {
+  const double dx = kImpactDx;
+  if (check == "impact_single") return impact_scenario(check, 1.0, 1.0 - dx, 1.0 + dx, 1.0, kImpactSpeed, 0.0);
+  if (check == "impact_blob") return impact_scenario(check, 1.0 - 4 * dx, 1.0 - 4 * dx, 1.0, 1.0, kImpactSpeed, 0.0);
+  if (check == "impact_corner") {
+    const double a = corner_angle(1.0 + 0.5 * dx, 1.0 - 0.5 * dx, kImpactSpeed);
+    return impact_scenario(check, 1.0, 1.0 - dx, 1.0 + dx, 1.0, kImpactSpeed * std::cos(a), -kImpactSpeed * std::sin(a));
+  }
+  throw std::invalid_argument("impact_case: no impact check named " + check);
+}
+
+const std::vector<std::string>& check_names() {
+  static const std::vector<std::string> names = {"info", "hydrostatic", "impact_single", "impact_blob",
+                                                 "impact_corner", "energy_ledger", "resume"};
+  return names;
+}
+
+// ---- the checks --------------------------------------------------------------------------------
+
+namespace {
+
+double number_at(const json& j, const std::string& pointer) {
+  const json::json_pointer ptr(pointer);
+  if (!j.is_object() || !j.contains(ptr) || !j.at(ptr).is_number()) return NAN;
+  return j.at(ptr).get<double>();
+}
+
+std::string format(double v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << v;
+  return s.str();
+}
+
+Figure make_figure(const std::string& key, double value, const std::string& kind) {
+  Figure f;
+  f.key = key;
+  f.value = value;
+  f.kind = kind;
+  return f;
+}
+
+class Recorder {
+ public:
+  Recorder(CheckResult& r, const CheckContext& ctx) : r_(r), ctx_(ctx) {}
+
+  // value <= the plugin's bound (a missing or non-finite bound fails).
+  void bound(const std::string& key, double value) {
+    Figure f = make_figure(key, value, "bound");
+    f.bound = ctx_.bounds.bound_for(ctx_.plugin_name, key);
+    if (!f.bound.found()) {
+      f.passed = false;
+      f.message = "no bound for '" + key + "' (neither '" + ctx_.plugin_name + "' nor 'default' in the bounds file)";
+    } else if (!std::isfinite(value)) {
+      f.passed = false;
+      f.message = key + " is not finite";
+    } else if (value > f.bound.value) {
+      f.passed = false;
+      f.message = key + " = " + format(value) + " exceeds the bound " + format(f.bound.value) + " of '" + f.bound.source + "'";
+    }
+    r_.figures.push_back(f);
+  }
+  // value == 0 for every plugin.
+  void zero(const std::string& key, double value) {
+    Figure f = make_figure(key, value, "zero");
+    f.bound.value = 0.0;
+    f.bound.source = "every plugin";
+    if (!(value == 0.0)) {
+      f.passed = false;
+      f.message = key + " = " + format(value) + " but must be 0 for every treatment";
+    }
+    r_.figures.push_back(f);
+  }
+  // value >= floor, the floor named by `why`.
+  void at_least(const std::string& key, double value, double floor, const std::string& why) {
+    Figure f = make_figure(key, value, "at_least");
+    f.bound.value = floor;
+    f.bound.source = why;
+    if (!(value >= floor)) {
+      f.passed = false;
+      f.message = key + " = " + format(value) + " is below " + format(floor) + " (" + why + ")";
+    }
+    r_.figures.push_back(f);
+  }
+  // Escapes of a plugin that promises non-penetration must have bound 0, unless they are a
+  // recorded open finding ("open_finding_<key>": true): then the measured count is the bound, so
+  // it cannot get worse unnoticed, and the finding is printed on every run.
+  void escapes(const std::string& key, double value) {
+    const bool promises = ctx_.bounds.flag_for(ctx_.plugin_name, "promises_non_penetration", true);
+    const bool open_finding = ctx_.bounds.flag_for(ctx_.plugin_name, "open_finding_" + key, false);
+    const Bound b = ctx_.bounds.bound_for(ctx_.plugin_name, key);
+    if (promises && !open_finding && b.found() && b.value != 0.0)
+      r_.problems.push_back(ctx_.plugin_name + " promises non-penetration, so its bound for " + key + " must be 0, not " +
+                            format(b.value) + " (bounds file; or record an open finding)");
+    if (promises && open_finding)
+      r_.notes.push_back("OPEN FINDING: " + ctx_.plugin_name + " promises non-penetration but " + key + " is recorded at " +
+                         format(b.value));
+    bound(key, value);
+  }
+
+ private:
+  CheckResult& r_;
+  const CheckContext& ctx_;
+};
+
+std::string quote(const std::string& s) {
+  return s.find_first_of(" '\"$\\") == std::string::npos ? s : "'" + s + "'";
+}
+
+// Runs `wallbench run` at one thread under the plugin (its folder first on the plugin path) as a
+// child process with a wall-clock limit; returns its result (summary.json read).
+CaseResult run_case_child(const CheckContext& ctx, const fs::path& scenario, const fs::path& out,
+                          const std::vector<std::string>& sets, const std::string& resume_from, std::string& command) {
+  CaseSpec spec;
+  spec.boundary = ctx.plugin_name;
+  spec.out_dir = out;
+  spec.threads = 1;
+  spec.timeout_s = ctx.case_timeout_s;
+  spec.run_args = {"run", scenario.string(), "--boundary", ctx.plugin_name, "--plugin-path",
+                   ctx.plugin_library.parent_path().string(), "--out", out.string(), "--no-vtk", "--quiet", "--threads", "1"};
+  for (const auto& s : sets) {
+    spec.run_args.push_back("--set");
+    spec.run_args.push_back(s);
+  }
+  if (!resume_from.empty()) {
+    spec.run_args.push_back("--resume");
+    spec.run_args.push_back(resume_from);
+    spec.resume = true;
+  }
+  std::string cmd = "wallbench";
+  for (const auto& a : spec.run_args) {
+    cmd += ' ';
+    cmd += quote(a);
+  }
+  if (!command.empty()) command += "; ";
+  command += cmd;
+  LocalProcessScheduler scheduler(ctx.wallbench_exe, 1);
+  return scheduler.run({spec}).front();
+}
+
+// A run that did not end `ok` is a problem of the check (its figures would mean nothing).
+bool ran_ok(CheckResult& r, const CaseResult& c) {
+  if (c.status == "ok") return true;
+  r.problems.push_back("the run ended '" + c.status + "'" + (c.note.empty() ? "" : ": " + c.note) + " (log: " +
+                       (c.spec.out_dir / "log.txt").string() + ")");
+  return false;
+}
+
+void check_info(CheckResult& r, const CheckContext& ctx) {
+  r.command = "load " + ctx.plugin_library.string();
+  std::shared_ptr<LoadedPlugin> p;
+  try {
+    p = PluginHost::load(ctx.plugin_library);
+  } catch (const std::exception& e) {
+    r.problems.push_back(std::string("does not load: ") + e.what());
+    return;
+  }
+  const PluginInfo& info = p->info();
+  auto require = [&](bool ok, const std::string& what) {
+    if (!ok) r.problems.push_back(what);
+  };
+  require(info.name == ctx.plugin_name, "the library reports the name '" + info.name + "', expected '" + ctx.plugin_name + "'");
+  require(p->api_version() == WALLBENCH_PLUGIN_API_VERSION, "API version " + std::to_string(p->api_version()) + ", the host's is " +
+                                                                std::to_string(WALLBENCH_PLUGIN_API_VERSION));
+  require(!info.version.empty(), "the plugin reports no version");
+  require(!info.summary.empty(), "the plugin reports no summary line");
+  require(info.reference.size() >= 20, "the plugin's reference is empty or not a citation: '" + info.reference + "'");
+  std::set<std::string> seen;
+  for (const auto& spec : info.parameters) {
+    require(!spec.name.empty(), "a parameter has no name");
+    require(seen.insert(spec.name).second, "parameter '" + spec.name + "' declared twice");
+    require(!spec.unit.empty(), "parameter '" + spec.name + "' has no unit (use \"1\" for dimensionless)");
+    require(!spec.description.empty(), "parameter '" + spec.name + "' has no description");
+    require(spec.default_value.is_number() || spec.default_value.is_string() || spec.default_value.is_boolean(),
+            "parameter '" + spec.name + "' has a default that is not a number, string or bool: " + spec.default_value.dump());
+  }
+  // A declared container limit is a real angle and says why (it is printed with every refusal).
+  const ContainerSupport& cs = info.containers;
+  require(cs.min_corner_angle_deg >= 0.0 && cs.min_corner_angle_deg < 180.0,
+          "min_corner_angle_deg = " + format(cs.min_corner_angle_deg) + " is not in [0, 180)");
+  if (cs.min_corner_angle_deg > 0.0 || !cs.reentrant_corners)
+    require(cs.limitation.size() >= 20, "a container limit needs its reason: '" + cs.limitation + "'");
+  const json d = p->describe();
+  for (const char* key : {"name", "version", "api_version", "summary", "reference", "path", "parameters", "containers"})
+    require(d.contains(key), std::string("describe() lacks '") + key + "'");
+
+  // An unknown parameter is an error that names it and every known parameter.
+  const std::string bogus = "no_such_parameter_for_conformance";
+  try {
+    ParameterSet::resolve(info.parameters, {{bogus, 1.0}}, "conformance.json: /boundary/params");
+    r.problems.push_back("an unknown parameter was accepted");
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    require(msg.find(bogus) != std::string::npos, "the refusal of an unknown parameter does not name it: " + msg);
+    for (const auto& spec : info.parameters)
+      require(msg.find(spec.name) != std::string::npos, "the refusal of an unknown parameter does not list '" + spec.name + "': " + msg);
+  }
+
+  // Defaults create a treatment whose stages are known flags, and whose state can be saved.
+  try {
+    const auto t = p->create(ParameterSet::defaults(info.parameters));
+    require(t != nullptr, "create() with the default parameters returned nothing");
+    if (t) {
+      const unsigned known = kStageWallParticles | kStageAdvanceWall | kStageWallTerms | kStageConstraint | kStageTimeStep;
+      require((t->stages() & ~known) == 0u, "unknown stage bits in stages() = " + std::to_string(t->stages()));
+      (void)t->save_state();
+    }
+  } catch (const std::exception& e) {
+    r.problems.push_back(std::string("create() or save_state() with the default parameters threw: ") + e.what());
+  }
+
+  // The CLI lists it from the library's folder.
+  const auto listed = run_capture(ctx.wallbench_exe, {"plugins", "--json", "--plugin-path", ctx.plugin_library.parent_path().string()});
+  require(listed.exit_code == 0 && listed.out.find("\"" + ctx.plugin_name + "\"") != std::string::npos,
+          "`wallbench plugins --json --plugin-path " + ctx.plugin_library.parent_path().string() + "` does not list it");
+}
+
+// 1 m of water at rest in a 2 m tank, settled first, 3 s; the field averaged over t >= 1.5 s.
+void check_hydrostatic(CheckResult& r, const CheckContext& ctx, const fs::path& dir) {
+  const auto c = run_case_child(ctx, ctx.experiments_dir / "hydrostatic.json", dir / "out", {"resolution.dx=0.05"}, "", r.command);
+  if (!ran_ok(r, c)) return;
+  const json& s = c.summary;
+  Recorder rec(r, ctx);
+  // A tank at rest: no particle may ever be outside, and none may even cross before a correction.
+  rec.zero("hydrostatic_escaped_total", number_at(s, "/penetration/escaped_total"));
+  rec.zero("hydrostatic_outside_max", number_at(s, "/penetration/outside_max"));
+  rec.zero("hydrostatic_crossings", number_at(s, "/penetration/crossings"));
+  const auto field = [&](const char* key) { return std::abs(number_at(s, std::string("/validation/hydrostatic_field/") + key)); };
+  rec.bound("hydrostatic_wall_load_rel_error", field("wall_load_rel_error"));
+  rec.bound("hydrostatic_intercept_rel_error", field("intercept_rel_error"));
+  rec.bound("hydrostatic_slope_rel_error", field("slope_rel_error"));
+  rec.bound("hydrostatic_near_wall_row_anomaly", field("near_wall_row_anomaly"));
+  rec.bound("hydrostatic_spurious_speed_over_sqrt_gH", number_at(s, "/validation/spurious_velocity/max_over_sqrt_gH"));
+  rec.bound("hydrostatic_energy_residual_max_rel", number_at(s, "/drift/energy_residual_max_rel"));
+}
+
+void check_impact(CheckResult& r, const CheckContext& ctx, const fs::path& dir) {
+  const fs::path scenario = dir / (r.check + ".json");
+  std::ofstream(scenario) << impact_case(r.check).dump(2) << '\n';
+  const auto c = run_case_child(ctx, scenario, dir / "out", {}, "", r.command);
+  if (!ran_ok(r, c)) return;
+  const json& s = c.summary;
+  Recorder rec(r, ctx);
+  const double crossings = number_at(s, "/penetration/crossings");
+  rec.bound(r.check + "_crossings", crossings);
+  // A plugin that returns run-away particles says how often: recorded next to the escapes, so a
+  // zero count is never mistaken for an untouched run. Every return is a particle that ended a
+  // step outside, so the core (which counts before any correction) saw at least as many crossings.
+  const double returns = number_at(s, "/boundary_summary/run_away_reflections");
+  if (!std::isnan(returns)) {
+    rec.bound(r.check + "_run_away_reflections", returns);
+    rec.at_least(r.check + "_crossings_vs_returns", crossings, returns, "the core must see every particle the plugin returned");
+  }
+  rec.bound(r.check + "_crossed_particles", number_at(s, "/penetration/crossed_particles"));
+  rec.escapes(r.check + "_escaped_total", number_at(s, "/penetration/escaped_total"));
+}
+
+// The dam break (settled first) to 0.6 s: the energy ledger closes, nothing escapes, and the fair
+// start holds (from release to 0.1 s the wall does at most what its settled standoff stores).
+void check_energy_ledger(CheckResult& r, const CheckContext& ctx, const fs::path& dir) {
+  const auto c = run_case_child(ctx, ctx.experiments_dir / "dam_break.json", dir / "out", {"resolution.dx=0.05", "time.end=0.6"}, "",
+                                r.command);
+  if (!ran_ok(r, c)) return;
+  const json& s = c.summary;
+  Recorder rec(r, ctx);
+  if (!(s.contains("/fair_start/settle/enabled"_json_pointer) && s.at("/fair_start/settle/enabled"_json_pointer) == true))
+    r.problems.push_back("the dam break did not settle before release (summary /fair_start/settle/enabled)");
+  rec.bound("dam_break_escaped_total", number_at(s, "/penetration/escaped_total"));
+  rec.bound("energy_residual_rel", std::abs(number_at(s, "/drift/energy_residual_rel")));
+  rec.bound("energy_residual_max_rel", number_at(s, "/drift/energy_residual_max_rel"));
+  rec.bound("dam_break_early_wall_work_abs_rel", std::abs(number_at(s, "/fair_start/early/wall_work_rel")));
+  rec.bound("dam_break_early_top_rise_over_dx", number_at(s, "/fair_start/early/top_rise_over_dx"));
+  rec.bound("dam_break_crossings", number_at(s, "/penetration/crossings"));
+}
+
+std::string read_file(const fs::path& f) {
+  std::ifstream in(f, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The dam break to 0.4 s with a kept checkpoint at 0.2 s, then the same run resumed from that
+// checkpoint in a copy of its folder: series.csv and every figure of summary.json except the
+// timings must be byte-identical (one thread: the run is deterministic). A plugin that keeps
+// state outside save_state() fails here.
+void check_resume(CheckResult& r, const CheckContext& ctx, const fs::path& dir) {
+  const std::vector<std::string> sets = {"resolution.dx=0.05", "time.end=0.4", "time.checkpoint_at=0.2"};
+  const fs::path scenario = ctx.experiments_dir / "dam_break.json";
+  const auto whole = run_case_child(ctx, scenario, dir / "whole", sets, "", r.command);
+  if (!ran_ok(r, whole)) return;
+  fs::path kept;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir / "whole" / "checkpoints", ec))
+    if (e.path().filename().string().rfind("kept_step_", 0) == 0) kept = e.path();
+  if (kept.empty()) {
+    r.problems.push_back("the run wrote no kept checkpoint for time.checkpoint_at = 0.2 in " + (dir / "whole" / "checkpoints").string());
+    return;
+  }
+  fs::remove_all(dir / "resumed", ec);
+  fs::copy(dir / "whole", dir / "resumed", fs::copy_options::recursive, ec);
+  if (ec) {
+    r.problems.push_back("could not copy the run folder: " + ec.message());
+    return;
+  }
+  const auto resumed = run_case_child(ctx, scenario, dir / "resumed", sets,
+                                      (dir / "resumed" / "checkpoints" / kept.filename()).string(), r.command);
+  if (!ran_ok(r, resumed)) return;
+  Recorder rec(r, ctx);
+  const bool same_series = read_file(dir / "whole" / "series.csv") == read_file(dir / "resumed" / "series.csv");
+  rec.zero("resume_series_differs", same_series ? 0.0 : 1.0);
+  // Every figure but the cost of the run (wall clock, and what is derived from it).
+  auto figures = [](json s) {
+    for (const char* cost : {"wall_seconds", "particle_steps_per_second", "profile_seconds", "peak_memory_mb"}) s.erase(cost);
+    if (s.contains("/fair_start/settle"_json_pointer)) s["fair_start"]["settle"].erase("wall_seconds");
+    return s;
+  };
+  const json a = figures(whole.summary), b = figures(resumed.summary);
+  const json diff = json::diff(a, b);
+  rec.zero("resume_summary_differences", static_cast<double>(diff.size()));
+  if (!diff.empty()) r.notes.push_back("first summary difference: " + diff.front().dump());
+}
+
+}  // namespace
+
+CheckResult run_check(const std::string& check, const CheckContext& ctx) {
+  CheckResult r;
+  r.check = check;
+  const auto t0 = std::chrono::steady_clock::now();
+  const fs::path dir = ctx.work_dir / check;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  try {
+    if (check == "info") check_info(r, ctx);
+    else if (check == "hydrostatic") check_hydrostatic(r, ctx, dir);
+    else if (check.rfind("impact_", 0) == 0) check_impact(r, ctx, dir);
+    else if (check == "energy_ledger") check_energy_ledger(r, ctx, dir);
+    else if (check == "resume") check_resume(r, ctx, dir);
+    else r.problems.push_back("no check named '" + check + "'");
+  } catch (const std::exception& e) {
+    r.problems.push_back(std::string("the check could not run: ") + e.what());
+  }
+  r.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+}  // namespace wallbench::driver::conformance
