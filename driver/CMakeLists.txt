@@ -8,3 +8,22 @@ target_include_directories(wallbench_driver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/i
 target_link_libraries(wallbench_driver PUBLIC wallbench_core CLI11::CLI11)
 target_compile_definitions(wallbench_driver PRIVATE WALLBENCH_EXPERIMENTS_DIR="${PROJECT_SOURCE_DIR}/experiments")
 target_compile_options(wallbench_driver PRIVATE -Wall -Wextra)
+
+# MPI (optional, on by default when found): `mpirun/srun wallbench compare ...` spreads the cases
+# over the ranks (driver/src/mpi.cpp, docs/compare.md "Running on a cluster"). Without it the
+# build and every command work as before; a compare started by an MPI launcher then says so.
+option(WALLBENCH_MPI "Spread compare's cases over MPI ranks when started by mpirun/srun (needs MPI)" ON)
+set(WALLBENCH_HAVE_MPI OFF CACHE INTERNAL "MPI found and used by the driver")
+if(WALLBENCH_MPI)
+  # The C API, called from C++ (the project enables no C compiler); not the deprecated C++ bindings.
+  set(MPI_CXX_SKIP_MPICXX ON)
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    target_link_libraries(wallbench_driver PRIVATE MPI::MPI_CXX)
+    target_compile_definitions(wallbench_driver PRIVATE WALLBENCH_HAVE_MPI=1)
+    set(WALLBENCH_HAVE_MPI ON CACHE INTERNAL "MPI found and used by the driver")
+    message(STATUS "wallbench: MPI found (${MPI_CXX_LIBRARIES}): compare can run under mpirun/srun")
+  else()
+    message(STATUS "wallbench: MPI not found: compare runs on one machine (apt-get install libopenmpi-dev openmpi-bin)")
+  endif()
+endif()

@@ -13,6 +13,7 @@ packages=(
   python3 python3-matplotlib python3-numpy   # plots of the comparison
   python3-vtk9                  # the particle files read back by VTK itself: tests/cli/read_back_vtk.py
   clang-14 libclang-rt-14-dev libomp-14-dev  # the scenario fuzzer (libFuzzer, clang's OpenMP): tests/fuzz
+  libopenmpi-dev openmpi-bin    # optional: `mpirun wallbench compare` spreads cases over ranks (docs/compare.md)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -87,6 +87,20 @@ add_test(NAME fuzz.scenario_parser
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_scenario_fuzzer.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/fuzz 60)
 set_tests_properties(fuzz.scenario_parser PROPERTIES LABELS fuzz TIMEOUT 1200 SKIP_RETURN_CODE 77)
 
+# The cases of a study spread over MPI ranks (docs/compare.md "Running on a cluster"): a tiny study
+# under `mpirun --oversubscribe -n 3` against the same study in one process (label mpi). Where the
+# build has no MPI the test is there and says why it is skipped.
+if(WALLBENCH_HAVE_MPI AND MPIEXEC_EXECUTABLE)
+  add_test(NAME mpi.study_matches_single_process
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi/test_mpi_study.sh $<TARGET_FILE:wallbench> ${MPIEXEC_EXECUTABLE}
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/mpi_study)
+  set_tests_properties(mpi.study_matches_single_process PROPERTIES LABELS mpi TIMEOUT 900)
+else()
+  add_test(NAME mpi.study_matches_single_process
+           COMMAND sh -c "echo 'SKIPPED: this build has no MPI (configure found no MPI, or -DWALLBENCH_MPI=OFF): apt-get install libopenmpi-dev openmpi-bin and reconfigure'; exit 77")
+  set_tests_properties(mpi.study_matches_single_process PROPERTIES LABELS mpi SKIP_RETURN_CODE 77)
+endif()
+
 # User job 3: the CI comparison gate (driver/cmake/ComparisonGate.cmake).
 include(${PROJECT_SOURCE_DIR}/driver/cmake/ComparisonGate.cmake)
 wallbench_add_comparison_gate(WEAKENED_PLUGIN_TARGET wallbench_fixture_weakened_dynamic WEAKENED_PLUGIN_NAME dynamic

@@ -326,13 +326,26 @@ std::vector<Check> status_only_checks(const std::vector<CaseResult>& results) {
     if (!r.finished()) continue;
     // A pair the plugin refuses up front is reported, not failed (JUnit: skipped, with the reason).
     const bool refused = r.status == "unsupported";
-    checks.push_back({r.spec.boundary, "status", r.status == "ok" || refused, refused,
+    checks.push_back({r.spec.label(), "status", r.status == "ok" || refused, refused,
                       "status " + r.status + (r.note.empty() ? "" : " (" + r.note + ")"), r.elapsed_s});
   }
   return checks;
 }
 
-void write_junit(const std::filesystem::path& file, const std::string& suite, const std::vector<Check>& checks) {
+JunitProperties junit_properties(const std::vector<CaseResult>& results, bool with_scenario) {
+  JunitProperties out;
+  for (const auto& r : results) {
+    if (r.spec.sweep.empty()) continue;
+    auto& props = out[(with_scenario ? r.spec.scenario + "." : std::string()) + r.spec.label()];
+    props.clear();
+    for (const auto& v : r.spec.sweep)
+      props.push_back({v.key, v.value.is_string() ? v.value.get<std::string>() : v.value.dump()});
+  }
+  return out;
+}
+
+void write_junit(const std::filesystem::path& file, const std::string& suite, const std::vector<Check>& checks,
+                 const JunitProperties& properties) {
   int failures = 0, skipped = 0;
   double total = 0;
   for (const auto& c : checks) {
@@ -350,13 +363,21 @@ void write_junit(const std::filesystem::path& file, const std::string& suite, co
   for (const auto& c : checks) {
     out << "    <testcase classname=\"" << xml_escape(suite + "." + c.plugin) << "\" name=\"" << xml_escape(c.name)
         << "\" time=\"" << c.seconds << "\"";
+    std::string props;
+    if (const auto it = properties.find(c.plugin); it != properties.end()) {
+      props = "\n      <properties>";
+      for (const auto& [k, v] : it->second)
+        props += "<property name=\"" + xml_escape(k) + "\" value=\"" + xml_escape(v) + "\"/>";
+      props += "</properties>";
+    }
+    out << ">" << props;
     if (c.skipped) {
-      out << ">\n      <skipped message=\"" << xml_escape(c.message) << "\"/>\n    </testcase>\n";
+      out << "\n      <skipped message=\"" << xml_escape(c.message) << "\"/>\n    </testcase>\n";
     } else if (!c.passed) {
-      out << ">\n      <failure message=\"" << xml_escape(c.message) << "\">" << xml_escape(c.message)
+      out << "\n      <failure message=\"" << xml_escape(c.message) << "\">" << xml_escape(c.message)
           << "</failure>\n    </testcase>\n";
     } else {
-      out << ">\n      <system-out>" << xml_escape(c.message) << "</system-out>\n    </testcase>\n";
+      out << "\n      <system-out>" << xml_escape(c.message) << "</system-out>\n    </testcase>\n";
     }
   }
   out << "  </testsuite>\n</testsuites>\n";

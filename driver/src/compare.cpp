@@ -21,9 +21,11 @@
 
 #include "wallbench/driver/baseline.hpp"
 #include "wallbench/driver/cases.hpp"
+#include "wallbench/driver/mpi.hpp"
 #include "wallbench/driver/report.hpp"
 #include "wallbench/driver/scheduler.hpp"
 #include "wallbench/errors.hpp"
+#include "wallbench/run_estimate.hpp"
 #include "wallbench/scenario.hpp"
 
 #ifndef WALLBENCH_EXPERIMENTS_DIR
@@ -35,13 +37,23 @@ using nlohmann::json;
 
 namespace wallbench::driver {
 
+// DIR/<case>/case.json: the driver's verdict on a case, written as soon as it finishes (by the rank
+// that ran it), so a study killed later still knows which of its cases are done.
+void write_case_record(const CaseResult& r) {
+  const json j = {{"status", r.status}, {"exit_code", r.exit_code}, {"signal", r.signal}, {"elapsed_s", r.elapsed_s}, {"note", r.note}};
+  std::ofstream(r.spec.out_dir / "case.json.tmp") << j.dump(2);
+  std::error_code ec;
+  fs::rename(r.spec.out_dir / "case.json.tmp", r.spec.out_dir / "case.json", ec);
+}
+
 namespace {
 
 constexpr double kDefaultCaseTimeout = 1800.0;  // s, when neither --case-timeout nor the scenario says
 constexpr const char* kPython = "/usr/bin/python3";  // Debian's, which has python3-matplotlib
 
 struct Options {
-  std::string scenario;
+  std::vector<std::string> scenarios;  // one, or several: a study (one folder each, a combined ranking)
+  std::vector<std::string> sweeps;     // --sweep KEY=v1,v2,...
   std::vector<std::string> boundaries;
   std::string out;
   int jobs = 0;
@@ -60,8 +72,10 @@ struct Options {
 // DIR/study.json: what a compare was asked, so that `compare --resume DIR` rebuilds the same cases.
 constexpr const char* kStudyFormat = "wallbench-compare-study-1";
 json study_of(const Options& o) {
-  return {{"format", kStudyFormat}, {"scenario", fs::absolute(o.scenario).string()}, {"boundaries", o.boundaries},
-          {"sets", o.sets}, {"refine", o.refine}, {"plugin_paths", o.plugin_paths}, {"case_timeout", o.case_timeout},
+  std::vector<std::string> scenarios;
+  for (const auto& f : o.scenarios) scenarios.push_back(fs::absolute(f).string());
+  return {{"format", kStudyFormat}, {"scenario", scenarios.front()}, {"scenarios", scenarios}, {"sweeps", o.sweeps},
+          {"boundaries", o.boundaries}, {"sets", o.sets}, {"refine", o.refine}, {"plugin_paths", o.plugin_paths}, {"case_timeout", o.case_timeout},
           {"threads_per_case", o.threads_per_case}, {"jobs", o.jobs}, {"max_particle_steps", o.max_particle_steps},
           {"command_line", o.command_line}};
 }
@@ -79,12 +93,15 @@ Options resumed_options(const Options& given) {
     throw InputError(file.string(), std::string("is not valid JSON: ") + e.what(), "pass the --out folder of an earlier compare");
   }
   if (j.value("format", "") != kStudyFormat) throw InputError(file.string(), "is not a compare study file", "pass the --out folder of an earlier compare");
-  if (!given.scenario.empty() || !given.sets.empty() || !given.boundaries.empty() || given.refine != 0 || !given.out.empty())
-    throw InputError("--resume " + given.resume, "continues the study as it was defined; a scenario, --set, --boundaries, --refine or --out cannot be given with it",
+  if (!given.scenarios.empty() || !given.sets.empty() || !given.sweeps.empty() || !given.boundaries.empty() || given.refine != 0 ||
+      !given.out.empty())
+    throw InputError("--resume " + given.resume, "continues the study as it was defined; a scenario, --set, --sweep, --boundaries, --refine or --out cannot be given with it",
                      "drop them (study.json holds them), or start a new compare in another folder");
   Options o = given;
   try {
-    o.scenario = j.at("scenario");
+    if (j.contains("scenarios")) o.scenarios = j.at("scenarios").get<std::vector<std::string>>();
+    else o.scenarios = {j.at("scenario").get<std::string>()};  // a study written before several scenarios
+    o.sweeps = j.value("sweeps", std::vector<std::string>{});
     o.boundaries = j.at("boundaries").get<std::vector<std::string>>();
     o.sets = j.at("sets").get<std::vector<std::string>>();
     o.refine = j.at("refine");
@@ -99,15 +116,6 @@ Options resumed_options(const Options& given) {
   }
   o.out = given.resume;
   return o;
-}
-
-// DIR/<case>/case.json: the driver's verdict on a case, written as soon as it finishes, so a
-// study killed later still knows which of its cases are done.
-void write_case_record(const CaseResult& r) {
-  const json j = {{"status", r.status}, {"exit_code", r.exit_code}, {"signal", r.signal}, {"elapsed_s", r.elapsed_s}, {"note", r.note}};
-  std::ofstream(r.spec.out_dir / "case.json.tmp") << j.dump(2);
-  std::error_code ec;
-  fs::rename(r.spec.out_dir / "case.json.tmp", r.spec.out_dir / "case.json", ec);
 }
 
 // A case of a resumed study is done when its record says so and its summary is still there.
@@ -156,6 +164,7 @@ double number_at(const json& doc, const std::string& pointer, double fallback) {
 
 struct PluginInfo {
   std::string name, path;
+  std::vector<std::string> parameters;  // the names a plugin declares (boundary.params.*)
 };
 
 std::vector<PluginInfo> parse_plugin_list(const CapturedRun& r, const std::string& what) {
@@ -167,7 +176,13 @@ std::vector<PluginInfo> parse_plugin_list(const CapturedRun& r, const std::strin
   }
   std::vector<PluginInfo> out;
   try {
-    for (const auto& p : json::parse(r.out)) out.push_back({p.at("name").get<std::string>(), p.value("path", "")});
+    for (const auto& p : json::parse(r.out)) {
+      PluginInfo info{p.at("name").get<std::string>(), p.value("path", ""), {}};
+      if (p.contains("parameters") && p["parameters"].is_array())
+        for (const auto& q : p["parameters"])
+          if (q.is_object() && q.contains("name") && q["name"].is_string()) info.parameters.push_back(q["name"]);
+      out.push_back(info);
+    }
   } catch (const std::exception& e) {
     throw InputError("wallbench plugins --json" + what, std::string("unreadable output: ") + e.what(), "");
   }
@@ -256,21 +271,114 @@ void make_plots(const fs::path& out_dir) {
     std::cerr << r.out;
 }
 
-int run_compare(const Options& o) {
-  // ---- the scenario, as the children will see it -----------------------------------------------
-  if (o.scenario.empty())
-    throw InputError("wallbench compare", "no scenario given", "wallbench compare experiments/dam_break.json");
-  const fs::path scenario_path = fs::absolute(o.scenario);
+// ---- sweeps ---------------------------------------------------------------------------------------
+// `--sweep KEY=v1,v2,...`: the values are JSON when they parse as JSON (numbers, true, null), else
+// strings, as for --set. Which plugins a key applies to:
+//   boundary.params_by_plugin.P.X   only P (X must be one of P's parameters)
+//   boundary.params.X               every plugin of the comparison that declares a parameter X
+//   any other scenario key          every plugin
+// A plugin a key does not apply to runs once for the key, not once per value.
+struct Sweep {
+  std::string text;                 // as given, for messages
+  std::string key, name;            // name: the column header (the parameter name for plugin keys)
+  std::vector<json> values;
+  std::string only_plugin;          // params_by_plugin.P.X
+  std::string param;                // boundary.params.X: the parameter
+};
+
+std::string value_text(const json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
+
+Sweep parse_sweep(const std::string& text) {
+  const std::string where = "--sweep " + text;
+  const std::string fix = "write --sweep KEY=v1,v2,... e.g. --sweep boundary.params_by_plugin.lennard_jones.D=0.5,1";
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) throw InputError(where, "is not KEY=v1,v2,...", fix);
+  Sweep s;
+  s.text = text;
+  s.key = text.substr(0, eq);
+  if (s.key.find_first_of(" \t,") != std::string::npos || s.key.front() == '.' || s.key.back() == '.' ||
+      s.key.find("..") != std::string::npos)
+    throw InputError(where, "the key '" + s.key + "' is not a dotted scenario key", fix);
+  const std::string list = text.substr(eq + 1);
+  std::size_t start = 0;
+  for (;;) {
+    const auto comma = list.find(',', start);
+    const std::string v = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    if (v.empty()) throw InputError(where, "has an empty value (two commas, or a comma at an end)", fix);
+    json parsed;
+    try { parsed = json::parse(v); } catch (const std::exception&) { parsed = v; }
+    for (const auto& w : s.values)
+      if (w == parsed) throw InputError(where, "lists the value " + v + " twice", "give each value once");
+    s.values.push_back(parsed);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  s.name = s.key.substr(s.key.rfind('.') + 1);  // the column header; the whole key when two would coincide
+  const std::string by_plugin = "boundary.params_by_plugin.", params = "boundary.params.";
+  if (s.key.rfind(by_plugin, 0) == 0) {
+    const std::string rest = s.key.substr(by_plugin.size());
+    const auto dot = rest.find('.');
+    if (dot == std::string::npos || dot + 1 >= rest.size())
+      throw InputError(where, "names no parameter: write boundary.params_by_plugin.PLUGIN.PARAMETER", fix);
+    s.only_plugin = rest.substr(0, dot);
+    s.param = rest.substr(dot + 1);
+    s.name = s.param;
+  } else if (s.key.rfind(params, 0) == 0) {
+    s.param = s.key.substr(params.size());
+    s.name = s.param;
+  } else if (s.key == "boundary" || s.key.rfind("boundary.name", 0) == 0) {
+    throw InputError(where, "sweeps the plugin itself", "use --boundaries a,b,... for the plugins");
+  }
+  return s;
+}
+
+// A plugin parameter that is a whole sub-object (e.g. "layers.count") is not split: the first
+// component is the parameter's name.
+std::string parameter_root(const std::string& p) { return p.substr(0, p.find('.')); }
+
+bool sweep_applies(const Sweep& s, const PluginInfo& p) {
+  if (!s.only_plugin.empty()) return p.name == s.only_plugin;
+  if (!s.param.empty())
+    return std::find(p.parameters.begin(), p.parameters.end(), parameter_root(s.param)) != p.parameters.end();
+  return true;
+}
+
+std::string sanitize(const std::string& s) {
+  std::string out;
+  for (char c : s) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '+' || c == '=') ? c : '_';
+  return out;
+}
+
+// ---- one scenario of the study ---------------------------------------------------------------------
+struct ScenarioPlan {
+  std::string file, name;
+  fs::path path, out_dir;
+  json document;
+  double dx = 0, t_end = 0;
+  bool symmetric = false;
+  std::vector<std::string> selected;
+  bool all_selected = false;
+  std::vector<double> refine_dx;
+  std::vector<CaseSpec> cases;
+};
+
+ScenarioPlan plan_scenario(const Options& o, const std::string& file, const fs::path& out_dir, const std::string& exe,
+                           const std::vector<Sweep>& sweeps) {
+  ScenarioPlan plan;
+  plan.file = file;
+  plan.path = fs::absolute(file);
+  plan.out_dir = out_dir;
   // The document `run` will read, overrides applied the same way (core/src/scenario.cpp): the
   // driver plans on time.end, resolution.dx and compare.* as the children will see them.
-  const json scenario = read_scenario_document(scenario_path, o.sets);
-  const std::string name = scenario.value("name", scenario_path.stem().string());
-  const double dx = number_at(scenario, "/resolution/dx", 0.0);
-  const double t_end = number_at(scenario, "/time/end", 0.0);
+  plan.document = read_scenario_document(plan.path, o.sets);
+  const json& scenario = plan.document;
+  plan.name = scenario.value("name", plan.path.stem().string());
+  const double dx = plan.dx = number_at(scenario, "/resolution/dx", 0.0);
+  plan.t_end = number_at(scenario, "/time/end", 0.0);
+  plan.symmetric = scenario.value("symmetric", false);
 
   // ---- which plugins ------------------------------------------------------------------------------
-  const std::string exe = self_executable();
-  const auto discovered = discover_plugins(exe, o, scenario, scenario_path);
+  const auto discovered = discover_plugins(exe, o, scenario, plan.path);
   std::vector<std::string> known;
   for (const auto& p : discovered) known.push_back(p.name);
   if (known.empty())
@@ -279,7 +387,7 @@ int run_compare(const Options& o) {
   std::vector<std::string> requested = o.boundaries;
   std::string where = "--boundaries";
   if (requested.empty()) {
-    where = o.scenario + ": /compare/boundaries";
+    where = file + ": /compare/boundaries";
     if (const auto* b = find_value(scenario, "/compare/boundaries")) {
       if (b->is_string()) requested.push_back(b->get<std::string>());
       else if (b->is_array())
@@ -288,11 +396,10 @@ int run_compare(const Options& o) {
     }
     if (requested.empty()) requested.push_back("all");
   }
-  std::vector<std::string> selected;
-  bool all_selected = false;
+  std::vector<std::string>& selected = plan.selected;
   for (const auto& b : requested) {
     if (b == "all") {
-      all_selected = true;
+      plan.all_selected = true;
       for (const auto& k : known)
         if (std::find(selected.begin(), selected.end(), k) == selected.end()) selected.push_back(k);
       continue;
@@ -302,9 +409,49 @@ int run_compare(const Options& o) {
                        "use one of: " + join(known, ", ") + " (or all); `wallbench plugins` lists them");
     if (std::find(selected.begin(), selected.end(), b) == selected.end()) selected.push_back(b);
   }
+  auto info_of = [&](const std::string& name) -> const PluginInfo& {
+    return *std::find_if(discovered.begin(), discovered.end(), [&](const PluginInfo& p) { return p.name == name; });
+  };
+
+  // ---- which sweeps apply where --------------------------------------------------------------------
+  for (const auto& s : sweeps) {
+    const std::string w = "--sweep " + s.text;
+    if (!s.only_plugin.empty()) {
+      if (std::find(known.begin(), known.end(), s.only_plugin) == known.end())
+        throw InputError(w, "unknown plugin '" + s.only_plugin + "'", "use one of: " + join(known, ", "));
+      if (std::find(selected.begin(), selected.end(), s.only_plugin) == selected.end())
+        throw InputError(w, "sweeps a parameter of " + s.only_plugin + ", which is not among the boundaries of this comparison",
+                         "add it to --boundaries, or drop the sweep");
+      const auto& params = info_of(s.only_plugin).parameters;
+      if (std::find(params.begin(), params.end(), parameter_root(s.param)) == params.end())
+        throw InputError(w, s.only_plugin + " has no parameter '" + s.param + "'",
+                         "its parameters: " + (params.empty() ? std::string("none") : join(params, ", ")) +
+                             " (`wallbench plugins` lists them)");
+    } else if (!s.param.empty()) {
+      bool any = false;
+      for (const auto& b : selected) any = any || sweep_applies(s, info_of(b));
+      if (!any)
+        throw InputError(w, "no plugin of this comparison has a parameter '" + s.param + "'",
+                         "check the name with `wallbench plugins`; boundary.params_by_plugin.PLUGIN.PARAMETER sweeps one plugin's");
+    } else {
+      if (s.key == "resolution.dx" && o.refine >= 2)
+        throw InputError(w, "sweeps resolution.dx and --refine varies it too", "use one of them");
+      // A scenario key: every value must make a valid scenario, checked before anything runs.
+      for (const auto& v : s.values) {
+        std::vector<std::string> sets = o.sets;
+        sets.push_back(s.key + "=" + value_text(v));
+        try {
+          (void)load_scenario(plan.path, sets, selected.front());
+        } catch (const InputError& e) {
+          throw InputError(w, "the value " + value_text(v) + " does not make a valid scenario: " + e.what(),
+                           "check the key and the value against docs/scenario.md");
+        }
+      }
+    }
+  }
 
   // ---- which spacings -----------------------------------------------------------------------------
-  std::vector<double> refine_dx;
+  std::vector<double>& refine_dx = plan.refine_dx;
   const auto* listed = find_value(scenario, "/compare/refine");
   const bool dx_overridden = std::any_of(o.sets.begin(), o.sets.end(),
                                          [](const std::string& s) { return s.rfind("resolution.dx=", 0) == 0; });
@@ -313,12 +460,12 @@ int run_compare(const Options& o) {
   const int levels = o.refine;
   if (levels >= 2) {
     if (dx <= 0)
-      throw InputError(o.scenario + ": /resolution/dx", "a resolution study needs the spacing resolution.dx (m)",
+      throw InputError(file + ": /resolution/dx", "a resolution study needs the spacing resolution.dx (m)",
                        "add \"resolution\": {\"dx\": ...} or --set resolution.dx=...");
     if (listed && listed->is_array() && !dx_overridden) {
       for (const auto& v : *listed) {
         if (!v.is_number() || v.get<double>() <= 0)
-          throw InputError(o.scenario + ": /compare/refine", "must be a list of positive spacings (m)", "");
+          throw InputError(file + ": /compare/refine", "must be a list of positive spacings (m)", "");
         if (static_cast<int>(refine_dx.size()) < levels) refine_dx.push_back(v.get<double>());
       }
     } else {
@@ -330,42 +477,131 @@ int run_compare(const Options& o) {
   // ---- the cases ------------------------------------------------------------------------------------
   const double base_timeout =
       o.case_timeout > 0 ? o.case_timeout : number_at(scenario, "/compare/case_timeout_s", kDefaultCaseTimeout);
-  const fs::path out_dir = fs::absolute(o.out.empty() ? (fs::path("results") / scenario_path.stem()) : fs::path(o.out));
-  std::vector<CaseSpec> cases;
-  auto add_case = [&](const std::string& b, int level, double case_dx, const fs::path& dir) {
+  auto add_case = [&](const std::string& b, const std::vector<SweepValue>& combo, int level, double case_dx,
+                      const fs::path& dir) {
     CaseSpec c;
     c.boundary = b;
+    c.scenario = plan.name;
+    c.sweep = combo;
     c.level = level;
     c.dx = case_dx;
     c.out_dir = dir;
     // Cost grows like (dx0/dx)^3 in 2D (particles ~ dx^-2, steps ~ dx^-1): so does the limit.
     c.timeout_s = base_timeout * (level > 0 && dx > 0 ? std::pow(dx / case_dx, 3) : 1.0);
-    c.run_args = {"run", scenario_path.string(), "--boundary", b, "--out", dir.string(), "--quiet"};
-    for (const auto& s : o.sets) { c.run_args.push_back("--set"); c.run_args.push_back(s); }
+    c.run_args = {"run", plan.path.string(), "--boundary", b, "--out", dir.string(), "--quiet"};
+    std::vector<std::string> sets = o.sets;
+    for (const auto& v : combo) sets.push_back(v.key + "=" + value_text(v.value));
+    for (const auto& s : sets) { c.run_args.push_back("--set"); c.run_args.push_back(s); }
     if (level > 0) {
       char buf[64];
       std::snprintf(buf, sizeof buf, "resolution.dx=%.10g", case_dx);
       c.run_args.push_back("--set");
       c.run_args.push_back(buf);
+      sets.push_back(buf);
     }
     for (const auto& p : o.plugin_paths) { c.run_args.push_back("--plugin-path"); c.run_args.push_back(p); }
     if (o.max_particle_steps > 0) { c.run_args.push_back("--max-particle-steps"); c.run_args.push_back(format_number(o.max_particle_steps, 17)); }
-    cases.push_back(c);
+    // The queue's order (longest first): the estimate `run` itself makes (run_estimate.hpp).
+    try {
+      c.estimate = estimate_run(load_scenario(plan.path, sets, b)).particle_steps;
+    } catch (const std::exception&) {
+      c.estimate = 0;  // the run will say what is wrong, in its row
+    }
+    plan.cases.push_back(c);
   };
-  for (const auto& b : selected) add_case(b, 0, dx, out_dir / b);
+  // Per plugin, every combination of the values of the sweeps that apply to it (in --sweep order).
+  auto combos_of = [&](const std::string& b) {
+    std::vector<std::vector<SweepValue>> combos = {{}};
+    for (const auto& s : sweeps) {
+      if (!sweep_applies(s, info_of(b))) continue;
+      std::vector<std::vector<SweepValue>> next;
+      for (const auto& c : combos)
+        for (const auto& v : s.values) {
+          auto d = c;
+          d.push_back({s.key, s.name, v});
+          next.push_back(d);
+        }
+      combos = next;
+    }
+    return combos;
+  };
+  auto case_folder = [](const std::string& b, const std::vector<SweepValue>& combo) {
+    std::string f = b;
+    for (std::size_t k = 0; k < combo.size(); ++k)
+      f += (k == 0 ? "__" : "_") + sanitize(combo[k].name + "=" + value_text(combo[k].value));
+    return f;
+  };
+  for (const auto& b : selected)
+    for (const auto& combo : combos_of(b)) add_case(b, combo, 0, dx, out_dir / case_folder(b, combo));
   int level = 0;
   for (double rdx : refine_dx) {
     if (dx > 0 && std::fabs(rdx - dx) <= 1e-9 * dx) continue;  // the comparison itself
     ++level;
-    for (const auto& b : selected) add_case(b, level, rdx, out_dir / "refine" / dx_label(rdx) / b);
+    for (const auto& b : selected)
+      for (const auto& combo : combos_of(b))
+        add_case(b, combo, level, rdx, out_dir / "refine" / dx_label(rdx) / case_folder(b, combo));
   }
+  return plan;
+}
+
+int run_compare(const Options& o, const MpiWorld& world) {
+  if (o.scenarios.empty())
+    throw InputError("wallbench compare", "no scenario given", "wallbench compare experiments/dam_break.json");
+  const bool study = o.scenarios.size() > 1;
+  std::vector<Sweep> sweeps;
+  for (const auto& text : o.sweeps) {
+    sweeps.push_back(parse_sweep(text));
+    for (std::size_t k = 0; k + 1 < sweeps.size(); ++k)
+      if (sweeps[k].key == sweeps.back().key)
+        throw InputError("--sweep " + text, "sweeps " + sweeps.back().key + " a second time", "list all its values in one --sweep");
+    for (const auto& set : o.sets)
+      if (set.rfind(sweeps.back().key + "=", 0) == 0)
+        throw InputError("--sweep " + text, "sweeps a key that --set " + set + " fixes", "drop one of them");
+  }
+  // Short column names must tell the keys apart; when two coincide, both show the whole key.
+  for (auto& s : sweeps)
+    for (const auto& t : sweeps)
+      if (&s != &t && s.name == t.name) s.name = s.key;
+  if (!sweeps.empty() && (!o.baseline.empty() || !o.write_baseline.empty()))
+    throw InputError("--sweep", "a baseline holds one row per plugin; a sweep makes several",
+                     "gate a comparison without --sweep, or drop --baseline/--write-baseline");
+  if (study && (!o.baseline.empty() || !o.write_baseline.empty()))
+    throw InputError("--baseline", "a baseline belongs to one scenario; this study has " + std::to_string(o.scenarios.size()),
+                     "gate each scenario with its own compare");
+
+  const std::string exe = self_executable();
+  const fs::path first = fs::absolute(o.scenarios.front());
+  const fs::path out_dir =
+      fs::absolute(o.out.empty() ? (fs::path("results") / (study ? fs::path("study") : first.stem())) : fs::path(o.out));
+  std::vector<ScenarioPlan> plans;
+  for (const auto& file : o.scenarios) {
+    const fs::path stem = fs::path(file).stem();
+    for (const auto& p : plans)
+      if (p.path.stem() == stem)
+        throw InputError(file, "has the same file name as " + p.file + ": their folders in the study would be one",
+                         "rename one of them");
+    plans.push_back(plan_scenario(o, file, study ? out_dir / stem : out_dir, exe, sweeps));
+  }
+
+  std::vector<CaseSpec> cases;
+  for (const auto& p : plans) cases.insert(cases.end(), p.cases.begin(), p.cases.end());
   const int cpus = available_cpus();
-  const int jobs = o.jobs > 0 ? o.jobs : std::max(1, std::min<int>(static_cast<int>(cases.size()), cpus));
-  const int threads = o.threads_per_case > 0 ? o.threads_per_case : std::max(1, cpus / jobs);
+  const bool distributed = world.active && world.size > 1;
+  // Under MPI every rank runs one case at a time; the ranks are the jobs. The default threads of a
+  // case: the CPUs the launcher gave the rank (srun --cpus-per-task, mpirun --bind-to), else the
+  // node's CPUs shared among its ranks.
+  const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int jobs = distributed ? 1 : (o.jobs > 0 ? o.jobs : std::max(1, std::min<int>(static_cast<int>(cases.size()), cpus)));
+  const int auto_threads = distributed ? (cpus < hardware ? cpus : std::max(1, hardware / std::max(1, world.node_ranks)))
+                                       : std::max(1, cpus / jobs);
+  const int threads = o.threads_per_case > 0 ? o.threads_per_case : auto_threads;
   for (auto& c : cases) {
     c.threads = threads;
     c.run_args.insert(c.run_args.begin() + 7, {"--threads", std::to_string(threads)});
   }
+  if (distributed && o.jobs > 0)
+    std::cerr << "wallbench compare: note: under MPI each rank runs one case at a time (--jobs " << o.jobs
+              << " is not used; more ranks run more cases)\n";
 
   nlohmann::json baseline;
   if (!o.baseline.empty()) baseline = load_baseline(o.baseline);  // bad baseline: exit 2 before running
@@ -377,6 +613,7 @@ int run_compare(const Options& o) {
     std::ofstream(out_dir / "study.json.tmp") << study_of(o).dump(2);
     fs::rename(out_dir / "study.json.tmp", out_dir / "study.json", ec);
   }
+  for (const auto& p : plans) fs::create_directories(p.out_dir, ec);
   // Resuming: the finished cases keep their rows; the others run again, from their checkpoints.
   std::vector<CaseResult> reused(cases.size());
   std::vector<CaseSpec> pending;
@@ -396,9 +633,14 @@ int run_compare(const Options& o) {
     std::cerr << "wallbench compare: resuming " << o.out << ": " << cases.size() - pending.size() << " case(s) finished, "
               << pending.size() << " to run\n";
 
-  std::cerr << "wallbench compare: " << name << " under " << selected.size() << " plugin(s) (" << join(selected, ", ")
-            << "), " << cases.size() << " case(s), " << jobs << " at a time x " << threads << " thread(s); output "
-            << out_dir.string() << "\n";
+  for (const auto& p : plans)
+    std::cerr << "wallbench compare: " << p.name << " under " << p.selected.size() << " plugin(s) (" << join(p.selected, ", ")
+              << "), " << p.cases.size() << " case(s); output " << p.out_dir.string() << "\n";
+  if (distributed)
+    std::cerr << "wallbench compare: " << cases.size() << " case(s) over " << world.size << " MPI ranks, one at a time each x "
+              << threads << " thread(s)\n";
+  else
+    std::cerr << "wallbench compare: " << cases.size() << " case(s), " << jobs << " at a time x " << threads << " thread(s)\n";
 
   // ---- run -------------------------------------------------------------------------------------------
   std::vector<CaseResult> results;
@@ -406,68 +648,94 @@ int run_compare(const Options& o) {
   {
     StopSignalGuard guard;
     LocalProcessScheduler scheduler(exe, jobs);
+    auto remote = distributed ? mpi_remote_slots() : nullptr;
     const auto ran = scheduler.run(pending, [&](const CaseResult& r, std::size_t done, std::size_t total) {
-      write_case_record(r);
-      std::cerr << "wallbench compare: [" << done << "/" << total << "] " << r.spec.boundary;
+      write_case_record(r);  // idempotent: a remote rank has written it already
+      std::cerr << "wallbench compare: [" << done << "/" << total << "] " << r.spec.label();
+      if (study) std::cerr << " (" << r.spec.scenario << ")";
       if (r.spec.level > 0) std::cerr << " dx=" << format_number(r.spec.dx, 4);
       std::cerr << ": " << r.status << " in " << format_number(r.elapsed_s, 3) << " s";
       if (r.status != "ok") std::cerr << " — " << r.note << " (log: " << (r.spec.out_dir / "log.txt").string() << ")";
       std::cerr << "\n";
-    });
+    }, remote.get());
     results = reused;
     for (std::size_t k = 0; k < ran.size(); ++k) results[pending_index[k]] = ran[k];
     stop_signal = g_stop_signal;
   }
 
-  // ---- tables ----------------------------------------------------------------------------------------
-  ComparisonContext ctx;
-  ctx.scenario_name = name;
-  ctx.scenario_path = o.scenario;
-  ctx.dx = dx;
-  ctx.t_end = t_end;
-  ctx.symmetric = scenario.value("symmetric", false);
-  ctx.sets = o.sets;
-  ctx.jobs = jobs;
-  ctx.threads_per_case = threads;
-  std::vector<CaseResult> base;
-  for (const auto& r : results)
-    if (r.spec.level == 0) {
-      base.push_back(r);
-      if (!r.finished()) ctx.interrupted.push_back(r.spec.boundary);
+  // ---- tables, per scenario --------------------------------------------------------------------------
+  std::string md_all, refine_all;
+  std::vector<StudyScenario> combined;
+  std::vector<Check> checks;
+  std::size_t at = 0, finished = 0, base_count = 0;
+  for (const auto& p : plans) {
+    const std::vector<CaseResult> mine(results.begin() + static_cast<long>(at), results.begin() + static_cast<long>(at + p.cases.size()));
+    at += p.cases.size();
+    ComparisonContext ctx;
+    ctx.scenario_name = p.name;
+    ctx.scenario_path = p.file;
+    ctx.dx = p.dx;
+    ctx.t_end = p.t_end;
+    ctx.symmetric = p.symmetric;
+    ctx.sets = o.sets;
+    ctx.sweeps = o.sweeps;
+    ctx.jobs = jobs;
+    ctx.ranks = distributed ? world.size : 1;
+    ctx.threads_per_case = threads;
+    std::vector<CaseResult> base;
+    for (const auto& r : mine)
+      if (r.spec.level == 0) {
+        base.push_back(r);
+        if (!r.finished()) ctx.interrupted.push_back(r.spec.label());
+        else ++finished;
+      }
+    base_count += base.size();
+    md_all += (md_all.empty() ? "" : "\n") + write_comparison_tables(p.out_dir, ctx, base);
+    if (!p.refine_dx.empty()) {
+      std::vector<CaseResult> refined;
+      for (const auto& r : mine) {
+        bool listed_dx = std::any_of(p.refine_dx.begin(), p.refine_dx.end(),
+                                     [&](double d) { return std::fabs(d - r.spec.dx) <= 1e-9 * d; });
+        if (listed_dx) refined.push_back(r);
+      }
+      refine_all += "\n" + write_refinement_tables(p.out_dir, ctx, refined);
     }
-  std::string md = write_comparison_tables(out_dir, ctx, base);
-  std::string refine_md;
-  if (!refine_dx.empty()) {
-    std::vector<CaseResult> study;
-    for (const auto& r : results) {
-      bool listed_dx = std::any_of(refine_dx.begin(), refine_dx.end(),
-                                   [&](double d) { return std::fabs(d - r.spec.dx) <= 1e-9 * d; });
-      if (listed_dx) study.push_back(r);
+    combined.push_back({p.name, p.out_dir, base});
+    if (!o.baseline.empty()) checks = check_against_baseline(baseline, base, p.all_selected);
+    else if (!o.junit.empty()) {
+      for (auto c : status_only_checks(base)) {
+        if (study) c.plugin = p.name + "." + c.plugin;
+        checks.push_back(c);
+      }
     }
-    refine_md = write_refinement_tables(out_dir, ctx, study);
   }
+  std::string study_md;
+  if (study) study_md = write_study_tables(out_dir, combined);
 
   if (stop_signal) {
-    std::cout << md;
-    std::cerr << "wallbench compare: interrupted by signal " << stop_signal << "; tables hold the "
-              << (base.size() - ctx.interrupted.size()) << " finished case(s)\n";
+    std::cout << md_all << study_md;
+    std::cerr << "wallbench compare: interrupted by signal " << stop_signal << "; tables hold the " << finished
+              << " finished case(s) of " << base_count << "\n";
     return 130;
   }
 
-  if (!o.no_plots) make_plots(out_dir);
+  if (!o.no_plots)
+    for (const auto& p : plans) make_plots(p.out_dir);
 
   // ---- gate ------------------------------------------------------------------------------------------
-  std::vector<Check> checks;
-  if (!o.baseline.empty()) checks = check_against_baseline(baseline, base, all_selected);
-  else if (!o.junit.empty()) checks = status_only_checks(base);
-  if (!o.junit.empty()) write_junit(o.junit, "wallbench.compare." + name, checks);
+  const std::string suite = study ? std::string("wallbench.compare") : "wallbench.compare." + plans.front().name;
+  if (!o.junit.empty()) write_junit(o.junit, suite, checks, junit_properties(results, study));
   if (!o.write_baseline.empty()) {
-    write_baseline(o.write_baseline, name, o.command_line, base);
+    std::vector<CaseResult> base;
+    for (const auto& r : results)
+      if (r.spec.level == 0) base.push_back(r);
+    write_baseline(o.write_baseline, plans.front().name, o.command_line, base);
     std::cerr << "wallbench compare: wrote baseline " << o.write_baseline << " (review it, then commit it)\n";
   }
 
-  std::cout << md;
-  if (!refine_md.empty()) std::cout << "\n" << refine_md;
+  std::cout << md_all;
+  if (!refine_all.empty()) std::cout << refine_all;
+  if (!study_md.empty()) std::cout << "\n" << study_md;
   int failed = 0;
   for (const auto& c : checks) failed += (!c.passed && !c.skipped);
   if (!o.baseline.empty()) {
@@ -487,7 +755,13 @@ void register_compare_command(CLI::App& app, int& exit_code) {
   auto opts = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
       "compare", "Run a scenario under several boundary plugins (one child process each) and tabulate the results");
-  cmd->add_option("scenario", opts->scenario, "Scenario JSON file, e.g. experiments/dam_break.json");
+  cmd->add_option("scenario", opts->scenarios,
+                  "Scenario JSON file(s), e.g. experiments/dam_break.json; several make a study: one folder each "
+                  "and a combined ranking (ranking.md)");
+  cmd->add_option("--sweep", opts->sweeps,
+                  "KEY=v1,v2,...: run every plugin the key applies to at each value (repeatable: every "
+                  "combination), e.g. boundary.params_by_plugin.lennard_jones.D=0.5,1")
+      ->allow_extra_args(false);
   cmd->add_option("--boundaries", opts->boundaries,
                   "Comma-separated plugin names, or 'all' (default: the scenario's compare.boundaries, else all)")
       ->delimiter(',');
@@ -513,18 +787,27 @@ void register_compare_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--max-particle-steps", opts->max_particle_steps,
                   "Passed to every run: refuse a case estimated to need more particle-steps");
   cmd->callback([opts, &exit_code, &app]() {
+    // Under mpirun/srun: rank 0 runs the compare below, handing cases to the other ranks, which
+    // only serve (mpi.hpp). Every path out of here finishes MPI, so no rank is left waiting.
+    const MpiWorld world = mpi_start();
+    if (world.active && world.rank != 0) {
+      exit_code = mpi_worker_loop(self_executable());
+      mpi_finish();
+      return;
+    }
     try {
       if (!opts->resume.empty()) {
         *opts = resumed_options(*opts);
       } else {
-        opts->command_line = "wallbench compare " + opts->scenario;
+        opts->command_line = "wallbench compare " + join(opts->scenarios, " ");
         for (const auto& s : opts->sets) opts->command_line += " --set " + s;
+        for (const auto& s : opts->sweeps) opts->command_line += " --sweep " + s;
         if (!opts->boundaries.empty()) opts->command_line += " --boundaries " + join(opts->boundaries, ",");
       }
       if (opts->refine < 0) throw InputError("--refine", "must be >= 0", "");
       if (opts->jobs < 0) throw InputError("--jobs", "must be >= 0", "");
       if (opts->threads_per_case < 0) throw InputError("--threads-per-case", "must be >= 0", "");
-      exit_code = run_compare(*opts);
+      exit_code = run_compare(*opts, world);
     } catch (const InputError& e) {
       std::cerr << "wallbench compare: " << e.what() << "\n";
       exit_code = 2;
@@ -532,6 +815,7 @@ void register_compare_command(CLI::App& app, int& exit_code) {
       std::cerr << "wallbench compare: error: " << e.what() << "\n";
       exit_code = 2;
     }
+    mpi_finish();
     (void)app;
   });
 }

@@ -270,6 +270,28 @@ std::vector<Column> comparison_columns(const std::vector<nlohmann::json>& rows, 
   return cols;
 }
 
+std::string pointer_escape(const std::string& key) {
+  std::string out;
+  for (char c : key) out += c == '~' ? std::string("~0") : c == '/' ? std::string("~1") : std::string(1, c);
+  return out;
+}
+
+// One column per swept key, in --sweep order, right after the boundary (docs/compare.md "Sweeps").
+std::vector<Column> sweep_columns(const std::vector<CaseResult>& results) {
+  std::vector<Column> cols;
+  for (const auto& r : results)
+    for (const auto& v : r.spec.sweep) {
+      if (std::any_of(cols.begin(), cols.end(), [&](const Column& c) { return c.key == v.key; })) continue;
+      cols.push_back({v.key, v.name, "/driver/sweep/" + pointer_escape(v.key), Kind::Text,
+                      "swept value of the scenario key " + v.key + " (--sweep); – where the key does not apply to the plugin"});
+    }
+  return cols;
+}
+
+void insert_after_boundary(std::vector<Column>& cols, const std::vector<Column>& extra) {
+  cols.insert(cols.begin() + 1, extra.begin(), extra.end());
+}
+
 void write_csv(const std::filesystem::path& file, const std::vector<Column>& cols,
                const std::vector<nlohmann::json>& rows, const std::vector<std::string>& extra_keys) {
   std::ofstream out(file);
@@ -330,11 +352,25 @@ std::string context_line(const ComparisonContext& ctx) {
     s << ", overrides:";
     for (const auto& x : ctx.sets) s << " `" << x << "`";
   }
-  s << "; " << ctx.jobs << " case(s) at a time, " << ctx.threads_per_case << " thread(s) each.\n";
+  if (!ctx.sweeps.empty()) {
+    s << ", sweeps:";
+    for (const auto& x : ctx.sweeps) s << " `" << x << "`";
+  }
+  if (ctx.ranks > 1) s << "; over " << ctx.ranks << " MPI ranks, one case at a time each, ";
+  else s << "; " << ctx.jobs << " case(s) at a time, ";
+  s << ctx.threads_per_case << " thread(s) each.\n";
   return s.str();
 }
 
 }  // namespace
+
+std::string CaseSpec::label() const {
+  if (sweep.empty()) return boundary;
+  std::string s = boundary + "[";
+  for (std::size_t k = 0; k < sweep.size(); ++k)
+    s += (k ? "," : "") + sweep[k].name + "=" + (sweep[k].value.is_string() ? sweep[k].value.get<std::string>() : sweep[k].value.dump());
+  return s + "]";
+}
 
 const nlohmann::json* find_value(const nlohmann::json& row, const std::string& pointer) {
   try {
@@ -362,6 +398,13 @@ nlohmann::json case_row(const CaseResult& r) {
       {"log", (r.spec.out_dir / "log.txt").string()}, {"run_dir", r.spec.out_dir.string()},
       {"elapsed_s", r.elapsed_s}, {"timeout_s", r.spec.timeout_s}, {"threads", r.spec.threads},
       {"level", r.spec.level}, {"dx", r.spec.dx}};
+  if (!r.spec.sweep.empty()) {
+    nlohmann::json sweep = nlohmann::json::object();
+    for (const auto& v : r.spec.sweep) sweep[v.key] = v.value;
+    row["driver"]["sweep"] = sweep;
+    row["driver"]["label"] = r.spec.label();
+  }
+  if (!r.spec.scenario.empty()) row["driver"]["scenario"] = r.spec.scenario;
   return row;
 }
 
@@ -378,7 +421,8 @@ std::string write_comparison_tables(const std::filesystem::path& dir, const Comp
     std::ofstream out(dir / "comparison.json");
     out << nlohmann::json(all).dump(2) << "\n";
   }
-  const auto cols = comparison_columns(rows, ctx.symmetric);
+  auto cols = comparison_columns(rows, ctx.symmetric);
+  insert_after_boundary(cols, sweep_columns(results));
   write_csv(dir / "comparison.csv", cols, rows, {"exit_code", "elapsed_s", "note", "log"});
 
   std::ostringstream md;
@@ -389,7 +433,8 @@ std::string write_comparison_tables(const std::filesystem::path& dir, const Comp
     if (r.value("status", "") == "ok" || r.value("status", "") == "diverged") continue;
     if (!notes) md << "\nNotes:\n\n";
     notes = true;
-    md << "- " << r.value("boundary", "") << ": " << r.value("status", "") << " — "
+    md << "- " << (r["driver"].contains("label") ? r["driver"].value("label", "") : r.value("boundary", "")) << ": "
+       << r.value("status", "") << " — "
        << r["driver"].value("note", "") << " (log: " << r["driver"].value("log", "") << ")\n";
   }
   if (!ctx.interrupted.empty()) {
@@ -425,11 +470,11 @@ std::string write_refinement_tables(const std::filesystem::path& dir, const Comp
   // group by boundary, then by level (coarse to fine)
   std::vector<std::string> order;
   for (const auto& r : results)
-    if (std::find(order.begin(), order.end(), r.spec.boundary) == order.end()) order.push_back(r.spec.boundary);
+    if (std::find(order.begin(), order.end(), r.spec.label()) == order.end()) order.push_back(r.spec.label());
   for (const auto& b : order) {
     std::vector<const CaseResult*> mine;
     for (const auto& r : results)
-      if (r.spec.boundary == b && r.finished()) mine.push_back(&r);
+      if (r.spec.label() == b && r.finished()) mine.push_back(&r);
     std::sort(mine.begin(), mine.end(), [](auto* x, auto* y) { return x->spec.dx > y->spec.dx; });  // coarse first
     const std::size_t first = rows.size();
     for (const auto* r : mine) rows.push_back(case_row(*r));
@@ -439,6 +484,7 @@ std::string write_refinement_tables(const std::filesystem::path& dir, const Comp
     }
   }
   std::vector<Column> cols = columns({"boundary", "dx", "fluid_particles", "status", "escaped_total"});
+  insert_after_boundary(cols, sweep_columns(results));
   add_present(cols, rows, {"crossings", "crossed_particles", "max_depth_over_dx"});
   for (const auto& c : columns({"outside_max", "energy_residual_rel", "order_energy_residual"})) cols.push_back(c);
   add_present(cols, rows, {"energy_residual_max_rel", "wall_work_force_rel", "wall_work_constraint_rel"});
@@ -461,6 +507,238 @@ std::string write_refinement_tables(const std::filesystem::path& dir, const Comp
         "as dx does.\n\n";
   md << markdown_table(cols, rows) << legend(cols);
   std::ofstream(dir / "refinement.md") << md.str();
+  return md.str();
+}
+
+
+// ---- the combined table of a study -------------------------------------------------------------------
+// Per scenario and metric every variant (plugin + sweep values) gets a rank, 1 = best (smallest),
+// ties sharing the better rank; a variant without the figure (its run did not end ok, or it did
+// not run) ranks last. A metric's rank is the mean of its ranks over the scenarios that measure
+// it, the overall rank the mean of the metric ranks; rows are sorted by it.
+namespace {
+
+struct StudyMetric {
+  std::string key, header, legend;
+  // The figure of a row, or NaN when the row lacks it.
+  double (*value)(const nlohmann::json& row);
+};
+
+double number_or_nan(const nlohmann::json& row, const std::string& pointer) {
+  const auto* v = find_value(row, pointer);
+  return v && v->is_number() ? v->get<double>() : std::nan("");
+}
+
+// The validation error a scenario defines, in this order of preference: the surge front's RMS
+// against Martin & Moyce, the hydrostatic field's interior intercept error, the mean probe RMS.
+double validation_error(const nlohmann::json& row) {
+  const double front = number_or_nan(row, "/validation/surge_front/rms_error_Z");
+  if (std::isfinite(front)) return front;
+  const double p = number_or_nan(row, "/validation/hydrostatic_field/intercept_rel_error");
+  if (std::isfinite(p)) return std::fabs(p);
+  const auto* probes = find_value(row, "/validation/probes");
+  if (probes && probes->is_object()) {
+    double sum = 0;
+    int n = 0;
+    for (auto it = probes->begin(); it != probes->end(); ++it)
+      if (it->contains("rms_error_over_rhogH") && (*it)["rms_error_over_rhogH"].is_number()) {
+        sum += (*it)["rms_error_over_rhogH"].get<double>();
+        ++n;
+      }
+    if (n) return sum / n;
+  }
+  return std::nan("");
+}
+
+std::string validation_name(const nlohmann::json& row) {
+  if (std::isfinite(number_or_nan(row, "/validation/surge_front/rms_error_Z"))) return "front rms";
+  if (std::isfinite(number_or_nan(row, "/validation/hydrostatic_field/intercept_rel_error"))) return "|p err|";
+  if (std::isfinite(validation_error(row))) return "probe rms";
+  return "";
+}
+
+const std::vector<StudyMetric>& study_metrics() {
+  static const std::vector<StudyMetric> m = {
+      {"escaped_total", "escaped", "fluid particles that ever left the container (after the constraint stage)",
+       [](const nlohmann::json& r) { return number_or_nan(r, "/penetration/escaped_total"); }},
+      {"crossings", "crossings", "particle-steps outside the container before the constraint stage",
+       [](const nlohmann::json& r) { return number_or_nan(r, "/penetration/crossings"); }},
+      {"energy_residual_abs", "|E res|", "|energy_residual_rel|: energy created or destroyed without accounting, / E0",
+       [](const nlohmann::json& r) { return std::fabs(number_or_nan(r, "/drift/energy_residual_rel")); }},
+      {"validation_error", "val err",
+       "the scenario's error against its reference: front rms (surge front vs Martin & Moyce, Z), else |p err| "
+       "(hydrostatic interior intercept, relative), else probe rms (mean over the probes, p/ρgH)",
+       validation_error},
+  };
+  return m;
+}
+
+std::string cell(double v) {
+  if (!std::isfinite(v)) return "–";
+  if (v == std::floor(v) && std::fabs(v) < 1e9) return fmt("%.0f", v);
+  return format_number(v, 3);
+}
+
+}  // namespace
+
+std::string write_study_tables(const std::filesystem::path& dir, const std::vector<StudyScenario>& scenarios) {
+  const auto& metrics = study_metrics();
+  // The variants, in order of first appearance.
+  std::vector<std::string> labels;
+  std::map<std::string, const CaseSpec*> spec_of;
+  for (const auto& s : scenarios)
+    for (const auto& r : s.results)
+      if (!spec_of.count(r.spec.label())) {
+        labels.push_back(r.spec.label());
+        spec_of[r.spec.label()] = &r.spec;
+      }
+  const std::size_t n = labels.size(), ns = scenarios.size(), nm = metrics.size();
+  // value[v][s][m], status[v][s]
+  std::vector<std::vector<std::vector<double>>> value(n, std::vector<std::vector<double>>(ns, std::vector<double>(nm, std::nan(""))));
+  std::vector<std::vector<std::string>> status(n, std::vector<std::string>(ns, "–"));
+  std::vector<std::string> val_name(ns);
+  for (std::size_t s = 0; s < ns; ++s)
+    for (const auto& r : scenarios[s].results) {
+      const std::size_t v = static_cast<std::size_t>(std::find(labels.begin(), labels.end(), r.spec.label()) - labels.begin());
+      status[v][s] = r.status;
+      if (r.status != "ok") continue;  // a diverged run's figures are not a result to rank
+      const auto row = case_row(r);
+      for (std::size_t m = 0; m < nm; ++m) value[v][s][m] = metrics[m].value(row);
+      if (val_name[s].empty()) val_name[s] = validation_name(row);
+    }
+  // Ranks per scenario and metric, then per metric (mean over the scenarios that measure it).
+  std::vector<std::vector<double>> metric_rank(n, std::vector<double>(nm, std::nan("")));
+  std::vector<int> scenarios_with(nm, 0);
+  for (std::size_t m = 0; m < nm; ++m) {
+    std::vector<double> sum(n, 0.0);
+    int used = 0;
+    for (std::size_t s = 0; s < ns; ++s) {
+      std::vector<double> have;
+      for (std::size_t v = 0; v < n; ++v)
+        if (std::isfinite(value[v][s][m])) have.push_back(value[v][s][m]);
+      if (have.empty()) continue;  // this scenario does not measure the metric
+      ++used;
+      for (std::size_t v = 0; v < n; ++v) {
+        const double x = value[v][s][m];
+        double rank = static_cast<double>(have.size()) + 1;  // missing: last
+        if (std::isfinite(x)) rank = 1.0 + static_cast<double>(std::count_if(have.begin(), have.end(), [&](double y) { return y < x; }));
+        sum[v] += rank;
+      }
+    }
+    scenarios_with[m] = used;
+    if (used)
+      for (std::size_t v = 0; v < n; ++v) metric_rank[v][m] = sum[v] / used;
+  }
+  std::vector<double> overall(n, 0.0);
+  for (std::size_t v = 0; v < n; ++v) {
+    int k = 0;
+    for (std::size_t m = 0; m < nm; ++m)
+      if (std::isfinite(metric_rank[v][m])) { overall[v] += metric_rank[v][m]; ++k; }
+    overall[v] = k ? overall[v] / k : std::nan("");
+  }
+  std::vector<std::size_t> order(n);
+  for (std::size_t v = 0; v < n; ++v) order[v] = v;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    const double x = std::isfinite(overall[a]) ? overall[a] : 1e300, y = std::isfinite(overall[b]) ? overall[b] : 1e300;
+    return x < y;
+  });
+  // Sweep keys (in order of first appearance) for columns of their own.
+  std::vector<std::pair<std::string, std::string>> sweep_keys;
+  for (const auto& l : labels)
+    for (const auto& sv : spec_of[l]->sweep)
+      if (std::none_of(sweep_keys.begin(), sweep_keys.end(), [&](const auto& k) { return k.first == sv.key; }))
+        sweep_keys.push_back({sv.key, sv.name});
+  auto sweep_value = [&](std::size_t v, const std::string& key) -> std::string {
+    for (const auto& sv : spec_of[labels[v]]->sweep)
+      if (sv.key == key) return sv.value.is_string() ? sv.value.get<std::string>() : sv.value.dump();
+    return "";
+  };
+
+  nlohmann::json rows = nlohmann::json::array();
+  std::ostringstream md, csv;
+  md << "# Study: " << ns << " scenarios\n\n"
+     << "Scenarios: ";
+  for (std::size_t s = 0; s < ns; ++s) md << (s ? ", " : "") << "`" << scenarios[s].name << "` (" << scenarios[s].dir.filename().string() << "/)";
+  md << ". Each scenario's own table, legend and plots are in its folder; this table ranks the plugins across them.\n\n";
+  md << "| place | boundary |";
+  for (const auto& k : sweep_keys) md << " " << md_escape(k.second) << " |";
+  for (std::size_t s = 0; s < ns; ++s) {
+    md << " " << md_escape(scenarios[s].name) << " status |";
+    for (std::size_t m = 0; m < nm; ++m)
+      md << " " << md_escape(scenarios[s].name) << " " << md_escape(m == nm - 1 && !val_name[s].empty() ? val_name[s] : metrics[m].header) << " |";
+  }
+  for (std::size_t m = 0; m < nm; ++m)
+    if (scenarios_with[m]) md << " rank " << md_escape(metrics[m].header) << " |";
+  md << " mean rank |\n|---:|:---|";
+  for (std::size_t k = 0; k < sweep_keys.size(); ++k) md << ":---|";
+  for (std::size_t s = 0; s < ns; ++s) {
+    md << ":---|";
+    for (std::size_t m = 0; m < nm; ++m) md << "---:|";
+  }
+  for (std::size_t m = 0; m < nm; ++m)
+    if (scenarios_with[m]) md << "---:|";
+  md << "---:|\n";
+
+  csv << "place,boundary,label";
+  for (const auto& k : sweep_keys) csv << "," << csv_escape(k.first);
+  for (std::size_t s = 0; s < ns; ++s) {
+    csv << "," << csv_escape(scenarios[s].name + ".status");
+    for (const auto& m : metrics) csv << "," << csv_escape(scenarios[s].name + "." + m.key);
+  }
+  for (const auto& m : metrics) csv << ",rank_" << m.key;
+  csv << ",mean_rank\n";
+
+  int place = 0;
+  for (std::size_t v : order) {
+    ++place;
+    const CaseSpec& spec = *spec_of[labels[v]];
+    md << "| " << place << " | " << md_escape(spec.boundary) << " |";
+    csv << place << "," << csv_escape(spec.boundary) << "," << csv_escape(labels[v]);
+    nlohmann::json row = {{"place", place}, {"boundary", spec.boundary}, {"label", labels[v]}};
+    if (!spec.sweep.empty()) {
+      row["sweep"] = nlohmann::json::object();
+      for (const auto& sv : spec.sweep) row["sweep"][sv.key] = sv.value;
+    }
+    for (const auto& k : sweep_keys) {
+      const std::string x = sweep_value(v, k.first);
+      md << " " << (x.empty() ? "–" : md_escape(x)) << " |";
+      csv << "," << csv_escape(x);
+    }
+    row["scenarios"] = nlohmann::json::object();
+    for (std::size_t s = 0; s < ns; ++s) {
+      md << " " << md_escape(status[v][s]) << " |";
+      csv << "," << csv_escape(status[v][s] == "–" ? "" : status[v][s]);
+      nlohmann::json& js = row["scenarios"][scenarios[s].name];
+      js["status"] = status[v][s] == "–" ? nlohmann::json(nullptr) : nlohmann::json(status[v][s]);
+      for (std::size_t m = 0; m < nm; ++m) {
+        const double x = value[v][s][m];
+        md << " " << cell(x) << " |";
+        csv << "," << (std::isfinite(x) ? fmt("%.9g", x) : "");
+        js[metrics[m].key] = std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
+      }
+    }
+    row["ranks"] = nlohmann::json::object();
+    for (std::size_t m = 0; m < nm; ++m) {
+      const double x = metric_rank[v][m];
+      if (scenarios_with[m]) md << " " << format_number(x, 3) << " |";
+      csv << "," << (std::isfinite(x) ? fmt("%.9g", x) : "");
+      row["ranks"][metrics[m].key] = std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
+    }
+    md << " " << (std::isfinite(overall[v]) ? format_number(overall[v], 3) : "–") << " |\n";
+    csv << "," << (std::isfinite(overall[v]) ? fmt("%.9g", overall[v]) : "") << "\n";
+    row["mean_rank"] = std::isfinite(overall[v]) ? nlohmann::json(overall[v]) : nlohmann::json(nullptr);
+    rows.push_back(row);
+  }
+  md << "\nLegend (definitions: docs/metrics.md; ranking: docs/compare.md \"Several scenarios\"):\n\n";
+  for (const auto& m : metrics) md << "- **" << m.header << "**: " << m.legend << "\n";
+  md << "- **rank X**: per scenario the plugins are ranked by X (1 = smallest; equal values share a rank; a run "
+        "that did not end ok, or has no figure, ranks last); the column is the mean of those ranks over the "
+        "scenarios that measure X\n"
+     << "- **mean rank**: the mean of the rank columns; rows are sorted by it (place 1 = best overall)\n"
+     << "- **–**: not measured (the run did not end ok) or not applicable\n";
+  std::ofstream(dir / "ranking.md") << md.str();
+  std::ofstream(dir / "ranking.csv") << csv.str();
+  std::ofstream(dir / "ranking.json") << rows.dump(2) << "\n";
   return md.str();
 }
 

@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cstring>
 #include <fstream>
+#include <algorithm>
 #include <map>
 #include <thread>
 
@@ -186,7 +187,8 @@ StopSignalGuard::~StopSignalGuard() {
   sigaction(SIGTERM, &old_term_, nullptr);
 }
 
-std::vector<CaseResult> LocalProcessScheduler::run(const std::vector<CaseSpec>& cases, const ProgressFn& progress) {
+std::vector<CaseResult> LocalProcessScheduler::run(const std::vector<CaseSpec>& cases, const ProgressFn& progress,
+                                                   RemoteSlots* remote, const std::function<void()>& tick) {
   // The children die with the driver, even a SIGKILLed one (`wallbench run` asks the kernel for
   // it when it sees this variable): a lost job leaves no orphan writing into the folder that
   // `compare --resume` picks up.
@@ -196,6 +198,14 @@ std::vector<CaseResult> LocalProcessScheduler::run(const std::vector<CaseSpec>& 
   std::map<pid_t, Running> running;
   std::size_t next = 0, done = 0;
   const int jobs = std::max(1, jobs_);
+  // Longest first (particle-steps estimate), so the last case to finish is not a long one started
+  // late; equal estimates keep their order.
+  std::vector<std::size_t> order(cases.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return cases[a].estimate > cases[b].estimate; });
+  bool remote_interrupted = false;
+  Clock::time_point stop_seen{};
 
   auto finish = [&](Running& job, int wstatus) {
     CaseResult& r = results[job.index];
@@ -244,15 +254,38 @@ std::vector<CaseResult> LocalProcessScheduler::run(const std::vector<CaseSpec>& 
     if (::kill(-job.pid, sig) != 0) ::kill(job.pid, sig);
   };
 
-  while (next < cases.size() || !running.empty()) {
+  while (next < cases.size() || !running.empty() || (remote && remote->busy() > 0)) {
+    if (tick) tick();
     if (g_stop_signal) {
       // Stop everything: SIGTERM now, SIGKILL for whoever is left after the grace period.
       for (auto& [pid, job] : running) {
         if (!job.stopping) { signal_job(job, SIGTERM); job.stopping = true; job.term_sent = Clock::now(); }
       }
       next = cases.size();  // start nothing more; their results stay "interrupted"
+      if (remote && !remote_interrupted) {
+        remote->interrupt();
+        remote_interrupted = true;
+        stop_seen = Clock::now();
+      }
+      // A remote slot that does not answer (its rank is gone) leaves its case "interrupted".
+      if (remote && running.empty() && seconds_since(stop_seen) > 3 * kGraceSeconds) break;
     }
-    while (!g_stop_signal && next < cases.size() && static_cast<int>(running.size()) < jobs) start(next++);
+    // The remote slots first: the longest cases go to the ranks that do nothing else.
+    if (remote)
+      while (!g_stop_signal && next < cases.size() && remote->offer(order[next], cases[order[next]])) ++next;
+    while (!g_stop_signal && next < cases.size() && static_cast<int>(running.size()) < jobs) start(order[next++]);
+    if (remote) {
+      for (auto& [i, r] : remote->collect()) {
+        if (i >= results.size()) continue;
+        r.spec = results[i].spec;
+        // The figures do not travel: the rank wrote them into the case's folder (a shared file system).
+        if (r.finished()) r.summary = read_summary(r.spec.out_dir);
+        results[i] = std::move(r);
+        ++done;
+        if (progress && results[i].finished()) progress(results[i], done, cases.size());
+      }
+      if (next >= cases.size()) remote->release_idle();  // idempotent: each idle slot is told once
+    }
 
     int wstatus = 0;
     pid_t pid = ::waitpid(-1, &wstatus, WNOHANG);

@@ -21,6 +21,8 @@ overlaid:
                          scenario names (Buchner 2002, Lobovsky et al. 2014)
   snapshot_<plugin>.png  particles at four times, fluid coloured by pressure, wall particles grey
   cost.png               wall seconds and particle-steps per second
+  sweep_<key>.png        with --sweep: each headline metric against each swept value, one line per
+                         plugin (and per combination of the other swept values)
 
 Only figures whose data the scenario has are written; a column or summary key an older run lacks is
 skipped, not an error. Uses Debian's python3-matplotlib (call
@@ -115,7 +117,8 @@ class Case:
 
     def __init__(self, row):
         self.row = row
-        self.name = row.get("boundary", "?")
+        # with --sweep, the plugin and its sweep values, e.g. lennard_jones[D=10]
+        self.name = get(row, "driver", "label", default=None) or row.get("boundary", "?")
         self.status = row.get("status", "?")
         self.dir = get(row, "driver", "run_dir", default="")
         series = os.path.join(self.dir, "series.csv")
@@ -552,6 +555,90 @@ def fig_cost(cases, out):
     return save(fig, out, "cost.png")
 
 
+# ---- sweeps -------------------------------------------------------------------------------------------
+
+def probe_rms(row):
+    probes = get(row, "validation", "probes", default={}) or {}
+    vals = [number(p.get("rms_error_over_rhogH")) for p in probes.values() if isinstance(p, dict)]
+    vals = [v for v in vals if v is not None]
+    return sum(vals) / len(vals) if vals else None
+
+
+def absolute(x):
+    return abs(x) if x is not None else None
+
+
+SWEEP_METRICS = [
+    ("escaped_total", "escaped (particles)", lambda r: number(get(r, "penetration", "escaped_total"))),
+    ("crossings", "crossings (particle-steps)", lambda r: number(get(r, "penetration", "crossings"))),
+    ("energy_residual", "|E residual| / E0", lambda r: absolute(number(get(r, "drift", "energy_residual_rel")))),
+    ("energy_mech", "E drift / E0", lambda r: number(get(r, "drift", "energy_mech_rel"))),
+    ("front_rms", "front rms (Z)", lambda r: number(get(r, "validation", "surge_front", "rms_error_Z"))),
+    ("p_intercept", "|p intercept err|",
+     lambda r: absolute(number(get(r, "validation", "hydrostatic_field", "intercept_rel_error")))),
+    ("probe_rms", "probe rms (p/ρgH)", probe_rms),
+]
+
+
+def sweep_keys(cases):
+    keys = []
+    for c in cases:
+        for k in (get(c.row, "driver", "sweep", default={}) or {}):
+            if k not in keys:
+                keys.append(k)
+    return keys
+
+
+def fig_sweeps(cases, out):
+    """One figure per swept key: every headline metric against the key's values, one line per plugin
+    and combination of the other swept values. Runs that did not end ok are left out."""
+    written = []
+    keys = sweep_keys(cases)
+    for key in keys:
+        mine = [c for c in cases if key in (get(c.row, "driver", "sweep", default={}) or {}) and c.status == "ok"]
+        if not mine:
+            continue
+        values = []
+        for c in mine:
+            v = c.row["driver"]["sweep"][key]
+            if v not in values:
+                values.append(v)
+        numeric = all(number(v) is not None for v in values)
+        xpos = (lambda v: v) if numeric else (lambda v: values.index(v))
+        metrics = [m for m in SWEEP_METRICS if any(m[2](c.row) is not None for c in mine)]
+        if not metrics:
+            continue
+        groups = {}
+        for c in mine:
+            others = {k: v for k, v in c.row["driver"]["sweep"].items() if k != key}
+            name = c.row.get("boundary", "?")
+            if others:
+                name += " " + ", ".join("%s=%s" % (k.split(".")[-1], v) for k, v in sorted(others.items()))
+            groups.setdefault(name, []).append(c)
+        ncol = min(3, len(metrics))
+        nrow = (len(metrics) + ncol - 1) // ncol
+        fig, axes = plt.subplots(nrow, ncol, figsize=(4.6 * ncol, 3.4 * nrow), squeeze=False)
+        for k, (mkey, mlabel, f) in enumerate(metrics):
+            ax = axes[k // ncol][k % ncol]
+            for i, (name, cs) in enumerate(sorted(groups.items())):
+                pts = sorted((xpos(c.row["driver"]["sweep"][key]), f(c.row)) for c in cs if f(c.row) is not None)
+                if pts:
+                    ax.plot([p[0] for p in pts], [p[1] for p in pts], "o" + style_cycle(i), color=colour(i), label=name)
+            ax.set_title(mlabel, fontsize=9)
+            ax.set_xlabel(key.split(".")[-1] if key.startswith("boundary.") else key, fontsize=8)
+            if not numeric:
+                ax.set_xticks(range(len(values)))
+                ax.set_xticklabels([str(v) for v in values])
+            ax.grid(alpha=0.3)
+        for k in range(len(metrics), nrow * ncol):
+            axes[k // ncol][k % ncol].axis("off")
+        axes[0][0].legend(fontsize=7)
+        fig.suptitle("Sweep of %s" % key)
+        fig.tight_layout()
+        written.append(save(fig, out, "sweep_%s.png" % re.sub(r"[^A-Za-z0-9_.-]", "_", key)))
+    return written
+
+
 def save(fig, out, name):
     path = os.path.join(out, name)
     fig.savefig(path, dpi=110)
@@ -577,14 +664,16 @@ def main():
     jobs = [lambda: fig_surge_front(cases, data_dirs, out), lambda: fig_residual_height(cases, data_dirs, out),
             lambda: fig_energy(cases, out), lambda: fig_outside(cases, out),
             lambda: fig_front_fit(cases, out), lambda: fig_hydrostatic(cases, out),
-            lambda: fig_probes(cases, data_dirs, out), lambda: fig_cost(cases, out)]
+            lambda: fig_probes(cases, data_dirs, out), lambda: fig_cost(cases, out), lambda: fig_sweeps(cases, out)]
     if not args.no_snapshots:
         jobs += [(lambda c=c: fig_snapshots(c, out)) for c in cases]
     written, failed = [], 0
     for job in jobs:
         try:
             p = job()
-            if p:
+            if isinstance(p, list):
+                written += p
+            elif p:
                 written.append(p)
         except Exception:  # one broken figure must not cost the others
             failed += 1

@@ -6,6 +6,7 @@
 // names the check, the figure, the value and the band), `--write-baseline` writes a new baseline
 // from the current rows with the margin rule written into the file (docs/compare.md).
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -37,7 +38,13 @@ std::vector<Check> check_against_baseline(const nlohmann::json& baseline, const 
 // Without a baseline, --junit still reports whether each case ran to a good status.
 std::vector<Check> status_only_checks(const std::vector<CaseResult>& results);
 
-void write_junit(const std::filesystem::path& file, const std::string& suite, const std::vector<Check>& checks);
+// JUnit <properties> of a test case, by Check::plugin: the sweep values of its row.
+using JunitProperties = std::map<std::string, std::vector<std::pair<std::string, std::string>>>;
+// The sweep values of every row, keyed as the checks name their plugin (with the scenario in a study).
+JunitProperties junit_properties(const std::vector<CaseResult>& results, bool with_scenario);
+
+void write_junit(const std::filesystem::path& file, const std::string& suite, const std::vector<Check>& checks,
+                 const JunitProperties& properties = {});
 
 // Writes (or updates: entries of plugins not in `results` are kept) a baseline from `results`.
 void write_baseline(const std::filesystem::path& file, const std::string& scenario, const std::string& command,

@@ -22,8 +22,22 @@ namespace wallbench::driver {
 // Severity order (used by the baseline status check): ok < diverged < timeout < crashed = failed.
 int status_severity(const std::string& status);
 
+// One value of each --sweep key that applies to the case's plugin (docs/compare.md "Sweeps"):
+// the scenario key as given, the short name the tables show, and the value (JSON).
+struct SweepValue {
+  std::string key;     // e.g. boundary.params_by_plugin.lennard_jones.D
+  std::string name;    // column header, e.g. D
+  nlohmann::json value;
+};
+
 struct CaseSpec {
   std::string boundary;
+  std::string scenario;                // the scenario's name (several scenarios: which one)
+  std::vector<SweepValue> sweep;       // empty without --sweep (or when no sweep key applies)
+  // The row's name in the tables and logs: the boundary, then its sweep values, e.g.
+  // "lennard_jones D=0.5" (just the boundary without a sweep).
+  std::string label() const;
+  double estimate = 0.0;               // particle-steps the run is estimated to need (0: unknown)
   int level = 0;                       // refinement level; 0 is the comparison itself
   double dx = 0.0;                     // the fluid spacing of this case (m)
   std::filesystem::path out_dir;       // DIR/<boundary> (level 0) or DIR/refine/dx_<dx>/<boundary>

@@ -19,7 +19,9 @@ struct ComparisonContext {
   double t_end = 0.0;
   bool symmetric = false;              // the scenario says horizontal momentum must stay ~0
   std::vector<std::string> sets;       // --set overrides passed to every run
+  std::vector<std::string> sweeps;     // --sweep KEY=values, as given
   int jobs = 1;
+  int ranks = 1;                       // MPI ranks the cases were spread over (1: this process alone)
   int threads_per_case = 1;
   std::vector<std::string> interrupted;  // boundaries whose case did not finish
 };
@@ -35,6 +37,17 @@ std::string write_comparison_tables(const std::filesystem::path& dir, const Comp
 // Writes refinement.md/.csv/.json for `results` (all levels) into `dir`; returns the markdown.
 std::string write_refinement_tables(const std::filesystem::path& dir, const ComparisonContext& ctx,
                                     const std::vector<CaseResult>& results);
+
+// A study of several scenarios: each scenario's level-0 results, and its folder.
+struct StudyScenario {
+  std::string name;
+  std::filesystem::path dir;
+  std::vector<CaseResult> results;
+};
+
+// Writes ranking.md/.csv/.json into `dir`: one row per plugin (and sweep values) with its headline
+// figures per scenario and a rank per metric across the scenarios; returns the markdown.
+std::string write_study_tables(const std::filesystem::path& dir, const std::vector<StudyScenario>& scenarios);
 
 // Small helpers shared with the baseline code.
 const nlohmann::json* find_value(const nlohmann::json& row, const std::string& pointer);

@@ -37,11 +37,31 @@ class StopSignalGuard {
 
 using ProgressFn = std::function<void(const CaseResult&, std::size_t done, std::size_t total)>;
 
+// Case slots besides this process's own children: the other MPI ranks (mpi.hpp). The scheduler
+// offers them cases from the same queue and collects their results; it never blocks on them.
+class RemoteSlots {
+ public:
+  virtual ~RemoteSlots() = default;
+  // Hands case `index` to an idle remote slot; false when none is idle now.
+  virtual bool offer(std::size_t index, const CaseSpec& spec) = 0;
+  // The cases that ended on remote slots since the last call (index, result).
+  virtual std::vector<std::pair<std::size_t, CaseResult>> collect() = 0;
+  // Cases handed out and not yet collected (received results included).
+  virtual std::size_t busy() const = 0;
+  // The queue is empty: idle slots may go (they get no more cases).
+  virtual void release_idle() = 0;
+  // Stop: the busy slots stop their cases, whose results then come back as interrupted.
+  virtual void interrupt() = 0;
+};
+
 class LocalProcessScheduler {
  public:
   LocalProcessScheduler(std::string executable, int jobs) : exe_(std::move(executable)), jobs_(jobs) {}
-  // Results are in the order of `cases`.
-  std::vector<CaseResult> run(const std::vector<CaseSpec>& cases, const ProgressFn& progress = {});
+  // Results are in the order of `cases`; the cases start longest first (CaseSpec::estimate, ties
+  // in the given order). `remote` (may be null) takes cases from the same queue; `tick` (may be
+  // empty) is called on every turn of the loop (an MPI worker watches for rank 0's stop there).
+  std::vector<CaseResult> run(const std::vector<CaseSpec>& cases, const ProgressFn& progress = {},
+                              RemoteSlots* remote = nullptr, const std::function<void()>& tick = {});
 
  private:
   std::string exe_;
