@@ -485,6 +485,8 @@ ScenarioPlan plan_scenario(const Options& o, const std::string& file, const fs::
     c.sweep = combo;
     c.level = level;
     c.dx = case_dx;
+    for (const auto& v : combo)  // a swept spacing is the case's own
+      if (v.key == "resolution.dx" && v.value.is_number()) c.dx = v.value.get<double>();
     c.out_dir = dir;
     // Cost grows like (dx0/dx)^3 in 2D (particles ~ dx^-2, steps ~ dx^-1): so does the limit.
     c.timeout_s = base_timeout * (level > 0 && dx > 0 ? std::pow(dx / case_dx, 3) : 1.0);
@@ -588,11 +590,12 @@ int run_compare(const Options& o, const MpiWorld& world) {
   const int cpus = available_cpus();
   const bool distributed = world.active && world.size > 1;
   // Under MPI every rank runs one case at a time; the ranks are the jobs. The default threads of a
-  // case: the CPUs the launcher gave the rank (srun --cpus-per-task, mpirun --bind-to), else the
-  // node's CPUs shared among its ranks.
+  // case: the node's CPUs shared among its ranks, and no more than the CPUs the launcher gave this
+  // rank (srun --cpus-per-task, mpirun --bind-to: a mask several ranks may share, e.g. a socket).
+  // Rank 0 decides for all (the nodes are assumed alike).
   const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int jobs = distributed ? 1 : (o.jobs > 0 ? o.jobs : std::max(1, std::min<int>(static_cast<int>(cases.size()), cpus)));
-  const int auto_threads = distributed ? (cpus < hardware ? cpus : std::max(1, hardware / std::max(1, world.node_ranks)))
+  const int auto_threads = distributed ? std::max(1, std::min(cpus, hardware / std::max(1, world.node_ranks)))
                                        : std::max(1, cpus / jobs);
   const int threads = o.threads_per_case > 0 ? o.threads_per_case : auto_threads;
   for (auto& c : cases) {

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# A tiny study (two scenarios, two plugins, a sweep over one plugin's parameter) run twice: by one
-# process (--jobs 2) and under `mpirun --oversubscribe -n 3`. Passes when the MPI run spread its cases
-# over the ranks and wrote the same rows with the same figures (every column of comparison.csv but
-# the timing, memory and log-path ones, and every column of ranking.csv) and the same plot files.
+# A tiny study (two scenarios, two plugins, a sweep over one plugin's parameter whose last value the
+# plugin refuses) run twice: by one process (--jobs 2) and under `mpirun --oversubscribe -n 3`.
+# Passes when the MPI run spread its cases over the ranks and wrote the same rows with the same
+# figures (every column of comparison.csv but the timing, memory and log-path ones, and every column
+# of ranking.csv) and the same plot files, the refused cases being rows with status failed.
 # Each case runs with one thread in both, so the figures are equal to the last digit.
 #   test_mpi_study.sh WALLBENCH MPIEXEC SOURCE_DIR WORK_DIR
 set -euo pipefail
@@ -13,7 +14,7 @@ mkdir -p "$work"
 if [ "$(id -u)" -eq 0 ]; then export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1; fi
 export OMP_WAIT_POLICY=passive
 study=("$source/experiments/dam_break.json" "$source/experiments/tilted_tank.json"
-       --boundaries dynamic,lennard_jones --sweep boundary.params_by_plugin.lennard_jones.D=10,20
+       --boundaries dynamic,lennard_jones --sweep boundary.params_by_plugin.lennard_jones.D=10,20,-5
        --set resolution.dx=0.1 --set time.end=0.05 --threads-per-case 1)
 
 "$wallbench" compare "${study[@]}" --jobs 2 --out "$work/single" > "$work/single.md" 2> "$work/single.err" ||
@@ -48,6 +49,15 @@ for t in tables:
         bad = 1
     else:
         print("ok: %s: %d rows, the same in both runs" % (t, len(x)))
+D = "boundary.params_by_plugin.lennard_jones.D"
+for s in ("dam_break", "tilted_tank"):
+    with open(os.path.join(b, s, "comparison.csv"), newline="") as f:
+        st = {(r["boundary"], r[D]): r["status"] for r in csv.DictReader(f)}
+    want = {("dynamic", ""): "ok", ("lennard_jones", "10"): "ok", ("lennard_jones", "20"): "ok", ("lennard_jones", "-5"): "failed"}
+    if st != want:
+        print("FAIL: %s rows under MPI: %s, expected %s" % (s, st, want)); bad = 1
+    else:
+        print("ok: %s: the 4 expected rows, D=-5 failed (the plugin refuses it)" % s)
 for s in ("dam_break", "tilted_tank"):
     pa = sorted(os.listdir(os.path.join(a, s, "plots"))) if os.path.isdir(os.path.join(a, s, "plots")) else []
     pb = sorted(os.listdir(os.path.join(b, s, "plots"))) if os.path.isdir(os.path.join(b, s, "plots")) else []
