@@ -42,9 +42,10 @@ namespace {
 nlohmann::json spec_to_json(const CaseSpec& s) {
   nlohmann::json sweep = nlohmann::json::array();
   for (const auto& v : s.sweep) sweep.push_back({v.key, v.name, v.value});
-  return {{"boundary", s.boundary}, {"scenario", s.scenario}, {"level", s.level}, {"dx", s.dx},
-          {"out_dir", s.out_dir.string()}, {"run_args", s.run_args}, {"timeout_s", s.timeout_s},
-          {"threads", s.threads}, {"resume", s.resume}, {"estimate", s.estimate}, {"sweep", sweep}};
+  return {
+      {"boundary", s.boundary}, {"scenario", s.scenario},   {"level", s.level},     {"dx", s.dx},         {"out_dir", s.out_dir.string()},
+      {"run_args", s.run_args}, {"timeout_s", s.timeout_s}, {"threads", s.threads}, {"resume", s.resume}, {"estimate", s.estimate},
+      {"sweep", sweep}};
 }
 
 CaseSpec spec_from_json(const nlohmann::json& j) {
@@ -219,8 +220,13 @@ int mpi_worker_loop(const std::string& exe) {
       spec = spec_from_json(j.at("spec"));
     } catch (const std::exception& e) {
       std::cerr << "wallbench compare: rank " << g_rank << ": unreadable case: " << e.what() << "\n";
-      send_text(0, kResult, nlohmann::json{{"status", "failed"}, {"exit_code", -1}, {"signal", 0}, {"elapsed_s", 0.0},
-                                           {"note", std::string("rank could not read the case: ") + e.what()}}.dump());
+      send_text(0, kResult,
+                nlohmann::json{{"status", "failed"},
+                               {"exit_code", -1},
+                               {"signal", 0},
+                               {"elapsed_s", 0.0},
+                               {"note", std::string("rank could not read the case: ") + e.what()}}
+                    .dump());
       continue;
     }
     bool told_to_stop = false;
@@ -236,10 +242,16 @@ int mpi_worker_loop(const std::string& exe) {
           }
         });
     const CaseResult& r = results.front();
-    std::cerr << "wallbench compare: rank " << g_rank << ": " << r.spec.label() << " (" << r.spec.scenario
-              << "): " << r.status << " in " << r.elapsed_s << " s\n";
-    send_text(0, kResult, nlohmann::json{{"index", index}, {"status", r.status}, {"exit_code", r.exit_code},
-                                         {"signal", r.signal}, {"elapsed_s", r.elapsed_s}, {"note", r.note}}.dump());
+    std::cerr << "wallbench compare: rank " << g_rank << ": " << r.spec.label() << " (" << r.spec.scenario << "): " << r.status << " in "
+              << r.elapsed_s << " s\n";
+    send_text(0, kResult,
+              nlohmann::json{{"index", index},
+                             {"status", r.status},
+                             {"exit_code", r.exit_code},
+                             {"signal", r.signal},
+                             {"elapsed_s", r.elapsed_s},
+                             {"note", r.note}}
+                  .dump());
     if (told_to_stop) return 0;  // rank 0 stopped the study: it writes the tables
     if (g_stop_signal) return 130;
   }

@@ -38,9 +38,7 @@ std::string slurp(const fs::path& p) {
   return ss.str();
 }
 
-std::string compare(const std::string& args) {
-  return std::string(WALLBENCH_BINARY) + " compare " + args;
-}
+std::string compare(const std::string& args) { return std::string(WALLBENCH_BINARY) + " compare " + args; }
 
 std::string scenario(const std::string& name) { return (kSource / "experiments" / (name + ".json")).string(); }
 
@@ -78,7 +76,8 @@ TEST(Sweep, TwoByTwoAcrossTwoPluginsSkipsAKeyWhereItDoesNotApply) {
   const fs::path out = dir / "out";
   const auto r = run_command(compare(scenario("dam_break") + " --boundaries dynamic,lennard_jones --out " + out.string() +
                                      " --sweep physics.alpha=0.05,0.1 --sweep boundary.params_by_plugin.lennard_jones.D=10,20"
-                                     " --junit " + (dir / "junit.xml").string() + kTiny));
+                                     " --junit " +
+                                     (dir / "junit.xml").string() + kTiny));
   ASSERT_EQ(r.exit_code, 0) << r.output;
 
   const std::string alpha = "physics.alpha", d = "boundary.params_by_plugin.lennard_jones.D";
@@ -88,9 +87,8 @@ TEST(Sweep, TwoByTwoAcrossTwoPluginsSkipsAKeyWhereItDoesNotApply) {
     EXPECT_EQ(row.at("status"), "ok") << row.at("boundary") << " " << row.at(alpha) << " " << row.at(d);
   }
   const std::multiset<std::tuple<std::string, std::string, std::string>> expected = {
-      {"dynamic", "0.05", ""},           {"dynamic", "0.1", ""},
-      {"lennard_jones", "0.05", "10"},   {"lennard_jones", "0.05", "20"},
-      {"lennard_jones", "0.1", "10"},    {"lennard_jones", "0.1", "20"}};
+      {"dynamic", "0.05", ""},         {"dynamic", "0.1", ""},         {"lennard_jones", "0.05", "10"},
+      {"lennard_jones", "0.05", "20"}, {"lennard_jones", "0.1", "10"}, {"lennard_jones", "0.1", "20"}};
   EXPECT_EQ(got, expected);
 
   // Each row is its own run, with the values it names.
@@ -156,8 +154,8 @@ TEST(Sweep, BadSweepsAreBadInputAndNothingRuns) {
 TEST(Study, TwoScenariosGetAFolderEachAndACombinedRanking) {
   const fs::path dir = wallbench::test::temp_dir("study");
   const fs::path out = dir / "out";
-  const auto r = run_command(compare(scenario("dam_break") + " " + scenario("tilted_tank") +
-                                     " --boundaries dynamic,lennard_jones --out " + out.string() + kTiny));
+  const auto r = run_command(
+      compare(scenario("dam_break") + " " + scenario("tilted_tank") + " --boundaries dynamic,lennard_jones --out " + out.string() + kTiny));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const std::string s : {"dam_break", "tilted_tank"}) {
     ASSERT_TRUE(fs::exists(out / s / "comparison.json")) << s;
@@ -220,8 +218,8 @@ TEST(Study, TwoScenariosGetAFolderEachAndACombinedRanking) {
   EXPECT_EQ(ranking[1]["place"], 2);
   // The markdown: one column group per scenario, a rank per metric, every plugin a row.
   const std::string md = slurp(out / "ranking.md");
-  for (const std::string h : {"| place | boundary | dam_break status | dam_break escaped |", "tilted_tank status",
-                              "tilted_tank crossings", "dam_break front rms", "rank escaped", "rank \\|E res\\|", "mean rank |"})
+  for (const std::string h : {"| place | boundary | dam_break status | dam_break escaped |", "tilted_tank status", "tilted_tank crossings",
+                              "dam_break front rms", "rank escaped", "rank \\|E res\\|", "mean rank |"})
     EXPECT_NE(md.find(h), std::string::npos) << h << "\n" << md;
   EXPECT_NE(md.find("| 1 | " + ranking[0]["boundary"].get<std::string>() + " |"), std::string::npos) << md;
   EXPECT_NE(md.find("| 2 | " + ranking[1]["boundary"].get<std::string>() + " |"), std::string::npos) << md;

@@ -16,9 +16,9 @@
 namespace wallbench::driver {
 
 struct MpiWorld {
-  bool active = false;   // MPI_Init was called (the process was started by mpirun/srun)
+  bool active = false;  // MPI_Init was called (the process was started by mpirun/srun)
   int rank = 0, size = 1;
-  int node_ranks = 1;    // ranks on this rank's node
+  int node_ranks = 1;  // ranks on this rank's node
 };
 
 // True when this build has MPI.
