@@ -14,6 +14,7 @@ packages=(
   python3-vtk9                  # the particle files read back by VTK itself: tests/cli/read_back_vtk.py
   clang-14 libclang-rt-14-dev libomp-14-dev  # the scenario fuzzer (libFuzzer, clang's OpenMP): tests/fuzz
   clang-format-14               # the house style (.clang-format; make format, ctest style.clang_format)
+  libopenmpi-dev openmpi-bin    # optional: `mpirun wallbench compare` spreads cases over ranks (docs/compare.md)
 )
 missing=()
 for p in "${packages[@]}"; do
