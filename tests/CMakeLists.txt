@@ -18,10 +18,12 @@ set(WALLBENCH_TEST_DEFINITIONS
 # Fixture libraries for the plugin-host tests.
 add_library(wallbench_fixture_wrong_api MODULE fixtures/wrong_api_plugin.cpp)
 target_link_libraries(wallbench_fixture_wrong_api PRIVATE wallbench_sdk)
+add_library(wallbench_fixture_old_api MODULE fixtures/old_api_plugin.cpp)
+target_link_libraries(wallbench_fixture_old_api PRIVATE wallbench_sdk)
 add_library(wallbench_fixture_wrong_abi MODULE fixtures/wrong_abi_plugin.cpp)
 target_link_libraries(wallbench_fixture_wrong_abi PRIVATE wallbench_sdk)
 add_library(wallbench_fixture_no_alias MODULE fixtures/not_a_plugin.cpp)
-set_target_properties(wallbench_fixture_wrong_api wallbench_fixture_wrong_abi wallbench_fixture_no_alias PROPERTIES
+set_target_properties(wallbench_fixture_wrong_api wallbench_fixture_old_api wallbench_fixture_wrong_abi wallbench_fixture_no_alias PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fixtures)
 # Plugins that segfault, throw or hang inside a stage (crash isolation of `compare`), in a folder
 # of their own: tests/fixtures/faulty_plugin.cpp.
@@ -60,7 +62,7 @@ function(wallbench_test_suite name label)
   endif()
   target_compile_definitions(wallbench_${name}_tests PRIVATE ${WALLBENCH_TEST_DEFINITIONS})
   target_include_directories(wallbench_${name}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
-  add_dependencies(wallbench_${name}_tests wallbench wallbench_fixture_wrong_api wallbench_fixture_wrong_abi wallbench_fixture_no_alias
+  add_dependencies(wallbench_${name}_tests wallbench wallbench_fixture_wrong_api wallbench_fixture_old_api wallbench_fixture_wrong_abi wallbench_fixture_no_alias
                    wallbench_fixture_fault_segfault wallbench_fixture_fault_throw wallbench_fixture_fault_hang)
   gtest_discover_tests(wallbench_${name}_tests PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()

@@ -147,7 +147,8 @@ std::shared_ptr<LoadedPlugin> PluginHost::load(const fs::path& library) {
     throw InputError(where,
                      "was built for plugin API version " + std::to_string(plugin->api_version_) +
                          ", this wallbench speaks version " + std::to_string(WALLBENCH_PLUGIN_API_VERSION),
-                     "rebuild the plugin against this wallbench's headers (find_package(wallbench))");
+                     "rebuild the plugin against this wallbench's headers (find_package(wallbench)); what each API "
+                     "version changed: docs/writing-a-plugin.md \"Plugin API versions\"");
   // Then the ABI tag (wallbench/plugin_abi.hpp): the same compiler and struct layouts, or no call
   // into the library at all.
   if (!probe.has("wallbench_abi_tag"))

@@ -613,6 +613,8 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
   s.physics.gx = g[0];
   s.physics.gy = g[1];
   s.physics.eos.gamma = ph.in_range("gamma", 7.0, 1.0, 10.0, "", "7 for water (Batchelor 1967; Monaghan 1994)");
+  s.physics.eos.background = ph.in_range("background_pressure", 0.0, 0.0, 1e7, "Pa",
+                                         "0 (none) or a small fraction of B (Adami, Hu & Adams 2012, eq. 28)");
   const double c0_given = ph.in_range("c0", 0.0, 0.0, 1e5, "m/s", "omit it (0) for c0 = c0_factor·√(2 g H)");
   const double c0_factor = ph.in_range("c0_factor", 10.0, 1.0, 1000.0, "",
                                        "10 (Mach ≈ 0.1: density within ~1 %, Monaghan 1994)");

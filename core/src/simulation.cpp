@@ -349,6 +349,7 @@ void Simulation::hold_at_gates_and_damp(double dt) {
     }
   }
   settle_.gate_corrections += held;
+  if (held > 0) fluid_grid_.build(fluid_.x.data(), fluid_.y.data(), n, fluid_cell_size());  // moved: keep it current
   const double factor = std::exp(-dt / S.damping_time);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
@@ -373,16 +374,23 @@ void Simulation::sort_by_cell() {
   permute(fluid_.id, order, si);
   permute(rates_->neighbours, order, sn);
   permute(outside_, order, sc);
+  // The grid indexes the arrays: rebuilt on their new order, so that it is current for every
+  // stage that receives it (plugin_api.hpp). A pure function of the positions: no result changes.
+  fluid_grid_.build(fluid_.x.data(), fluid_.y.data(), n, fluid_cell_size());
 }
 
 void Simulation::evaluate_rates(double time_of_state) {
   const auto& ph = scenario_.physics;
-  StepContext ctx{*scenario_.container, ph, time_of_state, dt_, steps_, nullptr};
+  // The fluid grid first: the refresh stage extrapolates from the fluid (API 3, plugin_api.hpp).
   double t0 = omp_get_wtime();
-  if (stages_ & kStageWallParticles) boundary_->refresh_wall_particles(ctx, fluid_, wall_);
-  double t1 = omp_get_wtime();
-  profile_.boundary += t1 - t0;
   fluid_grid_.build(fluid_.x.data(), fluid_.y.data(), fluid_.size(), fluid_cell_size());
+  double t1 = omp_get_wtime();
+  profile_.neighbours += t1 - t0;
+  StepContext ctx{*scenario_.container, ph, time_of_state, dt_, steps_, &fluid_grid_};
+  if (stages_ & kStageWallParticles) boundary_->refresh_wall_particles(ctx, fluid_, wall_);
+  t0 = omp_get_wtime();
+  profile_.boundary += t0 - t1;
+  t1 = t0;
   const bool wall_sums = wall_.joins_sums && wall_.size() > 0;
   if (wall_sums && (wall_.positions_change || !wall_grid_built_)) {
     wall_grid_.build(wall_.x.data(), wall_.y.data(), wall_.size(), ph.kernel.support());
@@ -406,7 +414,6 @@ void Simulation::evaluate_rates(double time_of_state) {
   double t3 = omp_get_wtime();
   profile_.rates += t3 - t2;
   if (stages_ & kStageWallTerms) {
-    ctx.fluid_grid = &fluid_grid_;
     boundary_->add_wall_terms(ctx, fluid_, wall_, rates_->wall);
   }
   profile_.boundary += omp_get_wtime() - t3;
@@ -439,7 +446,7 @@ double Simulation::choose_time_step(double* criteria_dt) const {
   const auto& t = scenario_.time;
   double dt = core_time_step(cmax, std::sqrt(vmax2), mumax, std::sqrt(a2max));
   if (stages_ & kStageTimeStep) {
-    StepContext ctx{*scenario_.container, ph, time_, dt, steps_, nullptr};
+    StepContext ctx{*scenario_.container, ph, time_, dt, steps_, &fluid_grid_};
     dt = std::min(dt, boundary_->max_time_step(ctx, fluid_));
   }
   if (criteria_dt) *criteria_dt = dt;
@@ -494,7 +501,8 @@ bool Simulation::advance() {
   profile_.integrate += omp_get_wtime() - t0;
 
   t0 = omp_get_wtime();
-  StepContext ctx{*scenario_.container, ph, time_ + dt, dt, steps_, nullptr};
+  // The grid of the evaluation just made: the second kick changed no position (API 3).
+  StepContext ctx{*scenario_.container, ph, time_ + dt, dt, steps_, &fluid_grid_};
   if (stages_ & kStageAdvanceWall) boundary_->advance_wall_particles(ctx, wall_);
   profile_.boundary += omp_get_wtime() - t0;
   t0 = omp_get_wtime();
@@ -690,7 +698,8 @@ nlohmann::json Simulation::checkpoint() const {
   // them from ρ now: the next time step reads c, so only these continue bit-identically.
   j["fluid"] = {{"x", fluid_.x}, {"y", fluid_.y}, {"vx", fluid_.vx}, {"vy", fluid_.vy}, {"rho", fluid_.rho},
                 {"p", fluid_.p}, {"c", fluid_.c}, {"mass", fluid_.mass}, {"id", fluid_.id}};
-  j["wall"] = {{"x", wall_.x}, {"y", wall_.y}, {"vx", wall_.vx}, {"vy", wall_.vy}, {"rho", wall_.rho}, {"p", wall_.p},
+  j["wall"] = {{"x", wall_.x}, {"y", wall_.y}, {"vx", wall_.vx}, {"vy", wall_.vy}, {"vvx", wall_.vvx}, {"vvy", wall_.vvy},
+               {"rho", wall_.rho}, {"p", wall_.p},
                {"c", wall_.c}, {"mass", wall_.mass}, {"nx", wall_.nx}, {"ny", wall_.ny}, {"drho", wall_.drho},
                {"layer", wall_.layer}, {"source", wall_.source}};
   j["rates"] = pack_rates(*rates_);
@@ -729,6 +738,8 @@ void Simulation::restore(const nlohmann::json& j) {
   w.at("rho").get_to(wall_.rho); w.at("p").get_to(wall_.p); w.at("c").get_to(wall_.c); w.at("mass").get_to(wall_.mass);
   w.at("nx").get_to(wall_.nx); w.at("ny").get_to(wall_.ny); w.at("drho").get_to(wall_.drho);
   w.at("layer").get_to(wall_.layer); w.at("source").get_to(wall_.source);
+  if (w.contains("vvx")) { w.at("vvx").get_to(wall_.vvx); w.at("vvy").get_to(wall_.vvy); }
+  else { wall_.vvx = wall_.vx; wall_.vvy = wall_.vy; }
   wall_grid_built_ = false;
   rates_->resize(n);
   unpack_rates(j.at("rates"), *rates_);
@@ -764,6 +775,8 @@ void Simulation::restore(const nlohmann::json& j) {
   penetration_.outside_now = now;
   penetration_.escaped_total = std::accumulate(escaped_.begin(), escaped_.end(), std::int64_t{0});
   penetration_.crossed_particles = std::accumulate(crossed_.begin(), crossed_.end(), std::int64_t{0});
+  // The restored arrays replace the ones the grid was built on.
+  fluid_grid_.build(fluid_.x.data(), fluid_.y.data(), fluid_.size(), fluid_cell_size());
   measure_energy();
 }
 

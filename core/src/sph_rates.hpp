@@ -7,6 +7,8 @@
 //   Π_ij = (−α c̄ φ + β φ²)/ρ̄  if v_ij·x_ij < 0, φ = h v_ij·x_ij/(r² + ϕ²), ϕ = 0.1h   (eqs. 2.44–2.49)
 //   δ-SPH (Molteni & Colagrossi 2009, eq. 9): dρ_i/dt += δ h c0 Σ_j 2(ρ_j − ρ_i) (x_ji·∇_iW_ij)/(r²+ϕ²) V_j;
 //   variant Fourtakas et al. (2019): ρ_j − ρ_i → (ρ_j − ρ_i) − (ρ_j^H − ρ_i^H), ρ^H hydrostatic
+// Wall particles that join the sums are neighbours j with their own m, ρ, p, c; Π_iw takes the
+// velocity WallParticles::viscosity selects (plugin_api.hpp); δ-SPH stays fluid–fluid.
 //
 // Each pair is evaluated once (the forward half of the cell stencil, neighbour_grid.hpp) and added
 // to both particles with the pair term's sign: F_ji = −F_ij exactly for equal masses. The pair loop
@@ -178,6 +180,8 @@ void compute_rates_impl(const K& kernel, const Physics& ph, const FluidParticles
   const double alpha = ph.alpha, beta = ph.beta, support = kernel.support();
   const PairConstants pc{h, eta2, support * support, alpha, beta, 2.0 * ph.delta_sph * h * ph.eos.c0};
   const bool with_wall = wall && wgrid && wall->joins_sums && wall->size() > 0;
+  const bool own_viscous = with_wall && wall->viscosity == WallViscosity::own_velocity;
+  const bool wall_viscous = !with_wall || wall->viscosity != WallViscosity::none;
   const std::uint32_t* order = fgrid.order().data();
 
   // Fluid–fluid pairs, once each, band by band (see the header comment).
@@ -219,6 +223,11 @@ void compute_rates_impl(const K& kernel, const Physics& ph, const FluidParticles
       const double* wvx = wall->vx.data(); const double* wvy = wall->vy.data();
       const double* wrho = wall->rho.data(); const double* wp = wall->p.data();
       const double* wc = wall->c.data(); const double* wm = wall->mass.data();
+      // The viscous term's wall velocity (API 3, WallViscosity): the same as continuity's, the
+      // set's own (vvx, vvy), or no viscous term at all. same_velocity reads the same numbers as
+      // before the split, so its results are bit-identical.
+      const double* wvvx = own_viscous ? wall->vvx.data() : wvx;
+      const double* wvvy = own_viscous ? wall->vvy.data() : wvy;
       wgrid->for_each_neighbour(xi, yi, wx, wy, support, [&](std::uint32_t b, double dx, double dy, double r2) {
         if (r2 <= 0.0) return;
         const double fr = kernel.dw_dr_over_r(std::sqrt(r2));
@@ -227,8 +236,9 @@ void compute_rates_impl(const K& kernel, const Physics& ph, const FluidParticles
         const double mb = wm[b];
         wdrho += mb * (dvx * gx + dvy * gy);
         double pterm = pi_rho2 + wp[b] / (wrho[b] * wrho[b]);
-        const double vdotx = dvx * dx + dvy * dy;
-        if (vdotx < 0.0) {
+        const double vvx = vxi - wvvx[b], vvy = vyi - wvvy[b];
+        const double vdotx = vvx * dx + vvy * dy;
+        if (wall_viscous && vdotx < 0.0) {
           const double mu = h * vdotx / (r2 + eta2);
           pterm += (-alpha * 0.5 * (ci + wc[b]) * mu + beta * mu * mu) / (0.5 * (rhoi + wrho[b]));
           mu_max = std::max(mu_max, -mu);

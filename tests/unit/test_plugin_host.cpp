@@ -41,6 +41,16 @@ TEST(PluginHost, RefusesAWrongApiVersionBeforeCallingTheFactory) {
   EXPECT_NE(msg.find("libwallbench_fixture_wrong_api.so"), std::string::npos) << msg;
 }
 
+TEST(PluginHost, RefusesAPluginOfThePreviousApiVersionNamingBoth) {
+  // API 3 added the fluid grid to the refresh stage and split the wall velocities: a plugin built
+  // for API 2 is refused before any call into it, with both versions and where to read what changed.
+  const std::string msg = message_of(fs::path(WALLBENCH_FIXTURE_DIR) / "libwallbench_fixture_old_api.so");
+  EXPECT_NE(msg.find("API version " + std::to_string(WALLBENCH_PLUGIN_API_VERSION - 1)), std::string::npos) << msg;
+  EXPECT_NE(msg.find("speaks version " + std::to_string(WALLBENCH_PLUGIN_API_VERSION)), std::string::npos) << msg;
+  EXPECT_NE(msg.find("Plugin API versions"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("libwallbench_fixture_old_api.so"), std::string::npos) << msg;
+}
+
 TEST(PluginHost, RefusesALibraryBuiltWithAnotherAbiNamingBothTags) {
   const std::string msg = message_of(fs::path(WALLBENCH_FIXTURE_DIR) / "libwallbench_fixture_wrong_abi.so");
   wallbench::PluginAbiTag theirs = wallbench::kPluginAbiTag;

@@ -40,7 +40,7 @@ TEST(PluginUsageTables, EveryBundledHeaderCarriesTheTableItsPluginInfoGenerates)
         << header << ": its Usage block differs from PluginInfo; paste the table `wallbench plugins --markdown` prints";
     ++checked;
   }
-  EXPECT_GE(checked, 7) << "fewer bundled plugins than the seven of the design";
+  EXPECT_GE(checked, 9) << "fewer bundled plugins than the nine of the design (seven reviewed by the dissertation, adami_2012, mdbc)";
 }
 
 TEST(PluginUsageTables, TheTableHasOneRowPerParameterWithItsUnitAndDefault) {

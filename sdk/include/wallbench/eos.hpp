@@ -4,6 +4,9 @@
 // dissertation §2.3.6). Closed form, e(ρ0) = 0:
 //     e(ρ) = B/ρ0 · [ (ρ/ρ0)^(γ−1)/(γ−1) + ρ0/ρ − γ/(γ−1) ]
 // (check: de/dρ = B/ρ0 [ (ρ/ρ0)^(γ−2)/ρ0 − ρ0/ρ² ] = B[(ρ/ρ0)^γ − 1]/ρ² = P/ρ²).
+// Optional background pressure χ (Adami, Hu & Adams 2012, eq. 28; `physics.background_pressure`,
+// default 0): P = B[(ρ/ρ0)^γ − 1] + χ, and e(ρ) gains χ (1/ρ0 − 1/ρ) (de/dρ = χ/ρ²). With χ = 0
+// every value is bit-identical to the form without it (x + 0 = x).
 #include <cmath>
 
 namespace wallbench {
@@ -12,11 +15,12 @@ struct TaitEOS {
   double rho0 = 1000.0;
   double c0 = 10.0;
   double gamma = 7.0;
+  double background = 0.0;   // χ (Pa)
   double B() const { return c0 * c0 * rho0 / gamma; }
 
   double pressure(double rho) const {
     const double r = rho / rho0;
-    return B() * (pow_gamma(r) - 1.0);
+    return B() * (pow_gamma(r) - 1.0) + background;
   }
   // Local sound speed c = √(dP/dρ) = c0 (ρ/ρ0)^((γ−1)/2).
   double sound_speed(double rho) const {
@@ -27,9 +31,10 @@ struct TaitEOS {
   // Specific internal energy e(ρ) with e(ρ0) = 0.
   double internal_energy(double rho) const {
     const double r = rho / rho0, g1 = gamma - 1.0;
-    return B() / rho0 * (std::pow(r, g1) / g1 + 1.0 / r - gamma / g1);
+    return B() / rho0 * (std::pow(r, g1) / g1 + 1.0 / r - gamma / g1) + background * (1.0 / rho0 - 1.0 / rho);
   }
-  // Inverse: density for a given pressure.
+  // Inverse of the Tait part: the density whose pressure above the background is p (so the
+  // density of a full pressure P is density(P − χ); hydrostatic callers pass ρ0 g depth).
   double density(double p) const { return rho0 * std::pow(p / B() + 1.0, 1.0 / gamma); }
 
   // The same pressure and sound speed with the constants folded once (B, 1/ρ0), for the
@@ -39,11 +44,12 @@ struct TaitEOS {
   struct Folded {
     double B, inv_rho0, c0, gamma;
     bool seven;
+    double background;
     template <bool kSeven>
     double pressure(double rho) const {
       const double r = rho * inv_rho0;
-      if constexpr (kSeven) { const double r2 = r * r, r3 = r2 * r; return B * (r3 * r3 * r - 1.0); }
-      return B * (std::pow(r, gamma) - 1.0);
+      if constexpr (kSeven) { const double r2 = r * r, r3 = r2 * r; return B * (r3 * r3 * r - 1.0) + background; }
+      return B * (std::pow(r, gamma) - 1.0) + background;
     }
     template <bool kSeven>
     double sound_speed(double rho) const {
@@ -52,7 +58,7 @@ struct TaitEOS {
       return c0 * std::pow(r, 0.5 * (gamma - 1.0));
     }
   };
-  Folded folded() const { return Folded{B(), 1.0 / rho0, c0, gamma, gamma == 7.0}; }
+  Folded folded() const { return Folded{B(), 1.0 / rho0, c0, gamma, gamma == 7.0, background}; }
 
  private:
   double pow_gamma(double r) const {

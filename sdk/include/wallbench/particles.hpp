@@ -24,6 +24,15 @@ struct FluidParticles {
   }
 };
 
+// How the core's artificial viscosity Π_iw treats a fluid particle's pairs with the wall particles
+// of a set (plugin API 3). Continuity and the pressure term always use (vx, vy).
+enum class WallViscosity : std::uint8_t {
+  same_velocity,   // Π_iw with v_iw = v_i − (vx, vy): one velocity for every term (API 2's behaviour)
+  own_velocity,    // Π_iw with v_iw = v_i − (vvx, vvy): e.g. the no-slip dummy velocity 2 v_wall − ṽ_w
+                   // of Adami, Hu & Adams (2012, eq. 23), while continuity sees the wall's velocity
+  none,            // no viscous term against these wall particles (a free-slip wall)
+};
+
 // Wall particles placed by a plugin. If `joins_sums` is true the core treats them as neighbours of
 // the fluid in continuity and momentum (dynamic boundaries, ghosts). Otherwise they are the
 // plugin's own markers (force methods) and are only written to the output for display.
@@ -34,9 +43,12 @@ struct WallParticles {
   bool wants_density_rate = false;
   // Positions change during the run (ghosts regenerated every step): the core re-bins them each step.
   bool positions_change = false;
+  // Which velocity the viscous term sees (API 3): see WallViscosity.
+  WallViscosity viscosity = WallViscosity::same_velocity;
 
   std::vector<double> x, y;
-  std::vector<double> vx, vy;     // velocity used in v_ij (the wall's, or a mirrored image's)
+  std::vector<double> vx, vy;     // velocity in continuity and (same_velocity) the viscous term
+  std::vector<double> vvx, vvy;   // velocity in the viscous term when viscosity == own_velocity
   std::vector<double> rho, p, c;  // density, pressure, sound speed seen by the fluid
   std::vector<double> mass;
   std::vector<double> nx, ny;     // inward wall normal at the particle (for output and plugins)
@@ -46,13 +58,15 @@ struct WallParticles {
 
   std::size_t size() const { return x.size(); }
   void resize(std::size_t n) {
-    x.resize(n); y.resize(n); vx.resize(n); vy.resize(n); rho.resize(n); p.resize(n); c.resize(n);
-    mass.resize(n); nx.resize(n); ny.resize(n); drho.resize(n); layer.resize(n); source.resize(n);
+    x.resize(n); y.resize(n); vx.resize(n); vy.resize(n); vvx.resize(n); vvy.resize(n); rho.resize(n); p.resize(n);
+    c.resize(n); mass.resize(n); nx.resize(n); ny.resize(n); drho.resize(n); layer.resize(n); source.resize(n);
   }
   void clear() { resize(0); }
+  // The viscous velocity (vvx, vvy) starts equal to (vx, vy).
   void push_back(double px, double py, double pvx, double pvy, double prho, double pp, double pc,
                  double pmass, double pnx, double pny, std::int32_t player, std::int64_t psource) {
-    x.push_back(px); y.push_back(py); vx.push_back(pvx); vy.push_back(pvy); rho.push_back(prho);
+    x.push_back(px); y.push_back(py); vx.push_back(pvx); vy.push_back(pvy); vvx.push_back(pvx); vvy.push_back(pvy);
+    rho.push_back(prho);
     p.push_back(pp); c.push_back(pc); mass.push_back(pmass); nx.push_back(pnx); ny.push_back(pny);
     drho.push_back(0.0); layer.push_back(player); source.push_back(psource);
   }

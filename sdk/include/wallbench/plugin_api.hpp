@@ -17,6 +17,33 @@
 //   5. state               save/load for checkpoints
 // Each stage is one virtual call per step over all particles: per-pair work stays inside the
 // plugin's own compiled loops.
+//
+// What the core guarantees (API 3; docs/writing-a-plugin.md "What each stage sees"):
+//  - Order of one evaluation of the rates: the fluid grid is built on the fluid's positions, then
+//    refresh_wall_particles, then the core's sums (fluid–fluid and fluid–wall), then
+//    add_wall_terms. The wall is refreshed before every evaluation, the first one included: a
+//    wall particle's rho, p, c, v set in setup are never used in a sum before a refresh has run
+//    (the fair start's first evaluation and, without it, the one at t = 0 both call it first).
+//  - Fluid fields in refresh_wall_particles and add_wall_terms: x, y, vx, vy, rho, p, c, mass, id
+//    all belong to the state being evaluated — the predicted (x_{n+1}, v*, ρ*) of the leapfrog
+//    (docs/core.md "Time integration"), with p = EOS(ρ*) and c = c(ρ*) already updated. In constrain:
+//    the step's end state before any correction (x_{n+1}, v_{n+1}, ρ_{n+1}, p and c of ρ_{n+1}). In
+//    max_time_step: the state the step starts from.
+//  - StepContext::fluid_grid is never null and is current for the `fluid` passed (positions and
+//    array order) on entry to every stage that receives fluid particles: refresh, wall terms,
+//    constraint, time step. (A constraint that moves particles makes it stale for itself; the
+//    core rebuilds it before the next stage.) Its cells are at least the kernel support.
+//  - How the core uses a wall particle that joins the sums (WallParticles::joins_sums): exactly as
+//    a fluid neighbour j of the pair terms, with its m, rho, p, c:
+//        dρ_i/dt += m_w v_iw·∇_iW_iw,           v_iw = v_i − (vx, vy)_w
+//        dv_i/dt −= m_w (p_i/ρ_i² + p_w/ρ_w² + Π_iw) ∇_iW_iw
+//    so its volume is m_w/ρ_w (a plugin sets m_w = ρ0 dx² and ρ_w for the volume it wants), and
+//    Π_iw uses c̄ = (c_i + c_w)/2, ρ̄ = (ρ_i + ρ_w)/2 and the velocity WallParticles::viscosity
+//    selects (or is left out). Wall particles do not enter δ-SPH density diffusion (fluid–fluid
+//    only) or the fluid's neighbour counts; the time step sees them only through the wall
+//    accelerations and the viscous criterion's μ_max of their pairs (their c is not in the CFL).
+//    During the fair start the gates' mirror images join the same set (after the plugin's
+//    particles, sharing its viscosity mode, their vvx = vx).
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -32,7 +59,10 @@
 #include "wallbench/geometry/container.hpp"
 
 // 2: PluginInfo::containers (the containers a treatment supports, checked by the host).
-#define WALLBENCH_PLUGIN_API_VERSION 2u
+// 3: StepContext::fluid_grid in every stage that receives fluid particles (refresh included);
+//    WallParticles::viscosity with (vvx, vvy): the viscous term's own wall velocity, or none (free
+//    slip); the guarantees above written down.
+#define WALLBENCH_PLUGIN_API_VERSION 3u
 
 namespace wallbench {
 
@@ -70,8 +100,9 @@ struct StepContext {
   double time;         // time of the state being evaluated (s)
   double dt;           // current step (s)
   std::int64_t step;
-  // The core's fluid neighbour grid, current for `fluid` in the stage it is passed to
-  // (wall terms; not in refresh/constraint, where it is null).
+  // The core's fluid neighbour grid over `fluid`'s x, y (indices into the fluid arrays), current
+  // for the fluid passed to the stage: refresh, wall terms, constraint, time step (API 3). Use
+  // for_each_neighbour(px, py, fluid.x.data(), fluid.y.data(), radius ≤ cell size, f).
   const NeighbourGrid* fluid_grid = nullptr;
 };
 
@@ -97,7 +128,8 @@ class BOOST_SYMBOL_VISIBLE BoundaryTreatment {
   // throwing UnsupportedContainer (wallbench/errors.hpp), never by running into a divergence.
   virtual void setup(const SetupContext& ctx, WallParticles& wall) = 0;
 
-  // Stage 2. Called before every evaluation of the rates with the predicted fluid state.
+  // Stage 2. Called before every evaluation of the rates (the first included) with the state being
+  // evaluated, every fluid field current, and ctx.fluid_grid built on it.
   virtual void refresh_wall_particles(const StepContext&, const FluidParticles&, WallParticles&) {}
   // Stage 2. Called once per step after the core advanced the fluid (dt = the step just taken).
   virtual void advance_wall_particles(const StepContext&, WallParticles&) {}

@@ -1,0 +1,103 @@
+#pragma once
+/*---------------------------------------------------------------------------------------------------*\
+  mdbc — modified dynamic boundary condition (English et al. 2022; DualSPHysics' mDBC)
+
+Description
+    Fixed boundary particles in layers behind the wall (as `dynamic`), in the fluid's continuity and
+    momentum sums, whose density is not integrated but set before every evaluation from the fluid
+    around a ghost node mirrored across the wall into the fluid (plugin API 3: the refresh stage
+    gets the core's fluid neighbour grid):
+      x_g = 2 x_c − x_b,   x_c the closest point of the wall curve (geometry/, CGAL)
+    — along the inward normal for a flat wall, a point mirror through the vertex behind a convex
+    corner (DualSPHysics' corner rule). At x_g the density and its gradient are interpolated to first
+    order by the kernel-corrected SPH interpolation of Liu & Liu (2006): the Taylor expansion
+    ρ_f ≈ ρ_g + (x_f − x_g)·∇ρ_g, weighted by W_gf V_f and by ∇_gW_gf V_f (V_f = m_f/ρ_f), gives
+      ⎡ Σ V W        Σ V d_x W        Σ V d_y W      ⎤ ⎡ ρ_g    ⎤   ⎡ Σ m W    ⎤
+      ⎢ Σ V ∂_xW     Σ V d_x ∂_xW     Σ V d_y ∂_xW   ⎥ ⎢ ∂_xρ_g ⎥ = ⎢ Σ m ∂_xW ⎥ ,   d = x_f − x_g
+      ⎣ Σ V ∂_yW     Σ V d_x ∂_yW     Σ V d_y ∂_yW   ⎦ ⎣ ∂_yρ_g ⎦   ⎣ Σ m ∂_yW ⎦
+    (exact for a linear density field; solved with Eigen). Then the density is extrapolated
+    linearly from the ghost node back to the boundary particle (English et al. 2022):
+      ρ_b = ρ_g + (x_b − x_g)·∇ρ_g,     p_b = B[(ρ_b/ρ0)^γ − 1] + χ,   c_b = c(ρ_b)
+    When the matrix is ill-conditioned (a ghost node near the free surface or with few neighbours),
+    |det A| < det_threshold (DualSPHysics: 10⁻³; A is dimensionless, its diagonal ≈ 1 in the bulk),
+    the zeroth-order Shepard value is used instead, ρ_b = Σ m W / Σ V W, as English et al. describe;
+    without fluid neighbours ρ_b = ρ0. The boundary particles do not move and their velocity is the
+    wall's (0) in every pair term: this is the original mDBC ("vel = 0" in DualSPHysics), not the
+    later no-slip/free-slip variants. `clamp_density` (off by default, as published) applies the
+    DBC clamp ρ_b ≥ ρ0 of DualSPHysics after the extrapolation.
+
+    Placement: layer k at (offset + k·layer_spacing)·dx behind the container curve, sampled at equal
+    arc length (spacing·dx) by geometry/, not staggered; with offset = 0.5 the wall curve lies dx/2
+    in front of the first layer (DualSPHysics' boundary interface "at dp/2"). `layers = 0` takes
+    ceil((2h/dx − offset)/layer_spacing) layers (3 for h = 1.3 dx).
+
+Usage
+    | parameter     | meaning                                                                                  | unit | default |
+    |---------------|------------------------------------------------------------------------------------------|------|---------|
+    | layers        | boundary-particle layers; 0 = as many as the kernel support needs                        | 1    | 0       |
+    | offset        | distance of the first layer behind the wall curve                                        | dx   | 0.5     |
+    | layer_spacing | distance between layers                                                                  | dx   | 1.0     |
+    | spacing       | spacing of boundary particles along the wall                                             | dx   | 1.0     |
+    | det_threshold | below this abs(det A) the ghost density falls back to Shepard (DualSPHysics: 1e-3)       | 1    | 0.001   |
+    | clamp_density | clamp the boundary density to >= rho0 after the extrapolation (DBC's clamp; off = paper) | bool | false   |
+
+Example
+    "boundary": {"name": "mdbc", "params": {"det_threshold": 1e-3}}
+
+Reference
+    A. English, J. M. Domínguez, R. Vacondio, A. J. C. Crespo, P. K. Stansby, S. J. Lind,
+    L. Chiapponi, M. Gómez-Gesteira, "Modified dynamic boundary conditions (mDBC) for
+    general-purpose smoothed particle hydrodynamics (SPH): application to tank sloshing, dam break
+    and fish pass problems", Computational Particle Mechanics 9:1–15, 2022,
+    doi:10.1007/s40571-021-00403-3. The interpolation: M. B. Liu, G. R. Liu, "Restoring particle
+    consistency in smoothed particle hydrodynamics", Applied Numerical Mathematics 56(1):19–36,
+    2006, doi:10.1016/j.apnum.2005.02.012.
+\*---------------------------------------------------------------------------------------------------*/
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "wallbench/plugin_api.hpp"
+
+namespace wallbench::plugins {
+
+// The sums of the first-order corrected interpolation at one ghost node (the system above).
+struct MdbcSums {
+  Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+};
+
+struct MdbcGhostValue {
+  double rho;                    // ρ at the ghost node
+  Eigen::Vector2d gradient;      // ∇ρ at the ghost node (zero with the Shepard value)
+  enum class Order { none, shepard, first } order;
+};
+
+// Solves the system (first order) or falls back to Shepard when |det A| < det_threshold; no
+// neighbours (Σ V W = 0): ρ0.
+MdbcGhostValue mdbc_ghost_value(const MdbcSums& s, double det_threshold, double rho0);
+
+class ModifiedDynamicBoundary final : public BoundaryTreatment {
+ public:
+  explicit ModifiedDynamicBoundary(const ParameterSet& params);
+  static PluginInfo info();
+
+  unsigned stages() const override { return kStageWallParticles; }
+  void setup(const SetupContext& ctx, WallParticles& wall) override;
+  void refresh_wall_particles(const StepContext& ctx, const FluidParticles& fluid, WallParticles& wall) override;
+  nlohmann::json run_summary() const override;
+
+  const std::vector<double>& ghost_x() const { return gx_; }
+  const std::vector<double>& ghost_y() const { return gy_; }
+  // How the last refresh set each boundary particle's density (for tests and the summary).
+  const std::vector<MdbcGhostValue::Order>& last_order() const { return order_; }
+
+ private:
+  int layers_param_, layers_ = 0;
+  double offset_, layer_spacing_, spacing_, det_threshold_;
+  bool clamp_;
+  std::vector<double> gx_, gy_;             // ghost nodes (fixed walls: computed once in setup)
+  std::vector<MdbcGhostValue::Order> order_;
+};
+
+}  // namespace wallbench::plugins
