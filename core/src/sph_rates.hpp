@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <type_traits>
 #include <vector>
 
 #include "wallbench/lanes.hpp"
@@ -180,8 +181,6 @@ void compute_rates_impl(const K& kernel, const Physics& ph, const FluidParticles
   const double alpha = ph.alpha, beta = ph.beta, support = kernel.support();
   const PairConstants pc{h, eta2, support * support, alpha, beta, 2.0 * ph.delta_sph * h * ph.eos.c0};
   const bool with_wall = wall && wgrid && wall->joins_sums && wall->size() > 0;
-  const bool own_viscous = with_wall && wall->viscosity == WallViscosity::own_velocity;
-  const bool wall_viscous = !with_wall || wall->viscosity != WallViscosity::none;
   const std::uint32_t* order = fgrid.order().data();
 
   // Fluid–fluid pairs, once each, band by band (see the header comment).
@@ -215,37 +214,49 @@ void compute_rates_impl(const K& kernel, const Physics& ph, const FluidParticles
 
     // Wall particles that join the sums: the same equations with the wall particle's state. Their
     // whole contribution (pressure, viscosity, continuity) is booked as wall terms for the ledger.
+    // The viscous term's wall velocity (API 3, WallViscosity) is a compile-time mode of the loop:
+    // the continuity velocity (same_velocity: the expressions of API 2 exactly, so the compiler
+    // contracts them as before and the results are bit-identical), the set's own (vvx, vvy), or no
+    // viscous term at all (none: free slip).
     double wax = 0, way = 0, wdrho = 0;
     if (with_wall) {
       const double xi = s.x[k], yi = s.y[k], vxi = s.vx[k], vyi = s.vy[k], rhoi = s.rho[k], ci = s.c[k];
       const double pi_rho2 = s.p_over_rho2[k];
       const double* wx = wall->x.data(); const double* wy = wall->y.data();
       const double* wvx = wall->vx.data(); const double* wvy = wall->vy.data();
+      const double* wvvx = wall->vvx.data(); const double* wvvy = wall->vvy.data();
       const double* wrho = wall->rho.data(); const double* wp = wall->p.data();
       const double* wc = wall->c.data(); const double* wm = wall->mass.data();
-      // The viscous term's wall velocity (API 3, WallViscosity): the same as continuity's, the
-      // set's own (vvx, vvy), or no viscous term at all. same_velocity reads the same numbers as
-      // before the split, so its results are bit-identical.
-      const double* wvvx = own_viscous ? wall->vvx.data() : wvx;
-      const double* wvvy = own_viscous ? wall->vvy.data() : wvy;
-      wgrid->for_each_neighbour(xi, yi, wx, wy, support, [&](std::uint32_t b, double dx, double dy, double r2) {
-        if (r2 <= 0.0) return;
-        const double fr = kernel.dw_dr_over_r(std::sqrt(r2));
-        const double gx = dx * fr, gy = dy * fr;
-        const double dvx = vxi - wvx[b], dvy = vyi - wvy[b];
-        const double mb = wm[b];
-        wdrho += mb * (dvx * gx + dvy * gy);
-        double pterm = pi_rho2 + wp[b] / (wrho[b] * wrho[b]);
-        const double vvx = vxi - wvvx[b], vvy = vyi - wvvy[b];
-        const double vdotx = vvx * dx + vvy * dy;
-        if (wall_viscous && vdotx < 0.0) {
-          const double mu = h * vdotx / (r2 + eta2);
-          pterm += (-alpha * 0.5 * (ci + wc[b]) * mu + beta * mu * mu) / (0.5 * (rhoi + wrho[b]));
-          mu_max = std::max(mu_max, -mu);
-        }
-        wax -= mb * pterm * gx;
-        way -= mb * pterm * gy;
-      });
+      auto pairs = [&](auto mode) {
+        constexpr WallViscosity kMode = decltype(mode)::value;
+        wgrid->for_each_neighbour(xi, yi, wx, wy, support, [&](std::uint32_t b, double dx, double dy, double r2) {
+          if (r2 <= 0.0) return;
+          const double fr = kernel.dw_dr_over_r(std::sqrt(r2));
+          const double gx = dx * fr, gy = dy * fr;
+          const double dvx = vxi - wvx[b], dvy = vyi - wvy[b];
+          const double mb = wm[b];
+          wdrho += mb * (dvx * gx + dvy * gy);
+          double pterm = pi_rho2 + wp[b] / (wrho[b] * wrho[b]);
+          if constexpr (kMode != WallViscosity::none) {
+            double vdotx;
+            if constexpr (kMode == WallViscosity::same_velocity) vdotx = dvx * dx + dvy * dy;
+            else vdotx = (vxi - wvvx[b]) * dx + (vyi - wvvy[b]) * dy;
+            if (vdotx < 0.0) {
+              const double mu = h * vdotx / (r2 + eta2);
+              pterm += (-alpha * 0.5 * (ci + wc[b]) * mu + beta * mu * mu) / (0.5 * (rhoi + wrho[b]));
+              mu_max = std::max(mu_max, -mu);
+            }
+          }
+          wax -= mb * pterm * gx;
+          way -= mb * pterm * gy;
+        });
+      };
+      using Same = std::integral_constant<WallViscosity, WallViscosity::same_velocity>;
+      using Own = std::integral_constant<WallViscosity, WallViscosity::own_velocity>;
+      using None = std::integral_constant<WallViscosity, WallViscosity::none>;
+      if (wall->viscosity == WallViscosity::own_velocity) pairs(Own{});
+      else if (wall->viscosity == WallViscosity::none) pairs(None{});
+      else pairs(Same{});
     }
     out.wall.ax[i] = wax; out.wall.ay[i] = way; out.wall.drho[i] = wdrho;
     out.mu_max[i] = mu_max;

@@ -32,7 +32,7 @@ PluginInfo ModifiedDynamicBoundary::info() {
            {"layer_spacing", 1.0, "dx", "distance between layers"},
            {"spacing", 1.0, "dx", "spacing of boundary particles along the wall"},
            {"det_threshold", 1e-3, "1", "below this abs(det A) the ghost density falls back to Shepard (DualSPHysics: 1e-3)"},
-           {"clamp_density", false, "bool", "clamp the boundary density to >= rho0 after the extrapolation (DBC's clamp; off = paper)"}}};
+           {"clamp_density", true, "bool", "clamp the boundary density to >= rho0 after the extrapolation (DBC's clamp, DualSPHysics); false = the extrapolation as written"}}};
 }
 
 ModifiedDynamicBoundary::ModifiedDynamicBoundary(const ParameterSet& p)

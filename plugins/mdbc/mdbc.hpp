@@ -23,8 +23,13 @@ Description
     the zeroth-order Shepard value is used instead, ρ_b = Σ m W / Σ V W, as English et al. describe;
     without fluid neighbours ρ_b = ρ0. The boundary particles do not move and their velocity is the
     wall's (0) in every pair term: this is the original mDBC ("vel = 0" in DualSPHysics), not the
-    later no-slip/free-slip variants. `clamp_density` (off by default, as published) applies the
-    DBC clamp ρ_b ≥ ρ0 of DualSPHysics after the extrapolation.
+    later no-slip/free-slip variants. `clamp_density` (on by default) applies the clamp ρ_b ≥ ρ0
+    that DualSPHysics applies to its DBC boundary particles ("to prevent absorption of fluid
+    particles by boundaries", JSphCpu.cpp) after the extrapolation: a fluid in tension next to
+    the wall extrapolates ρ_b < ρ0, a negative wall pressure that pulls the fluid through the
+    wall. Without it (false: the extrapolation as written; whether DualSPHysics clamps after its
+    mDBC correction is not verified here) the coarse dam break lets 6 particles through the walls
+    and a falling block in a box diverges (docs/plugins/mdbc.md).
 
     Placement: layer k at (offset + k·layer_spacing)·dx behind the container curve, sampled at equal
     arc length (spacing·dx) by geometry/, not staggered; with offset = 0.5 the wall curve lies dx/2
@@ -32,14 +37,14 @@ Description
     ceil((2h/dx − offset)/layer_spacing) layers (3 for h = 1.3 dx).
 
 Usage
-    | parameter     | meaning                                                                                  | unit | default |
-    |---------------|------------------------------------------------------------------------------------------|------|---------|
-    | layers        | boundary-particle layers; 0 = as many as the kernel support needs                        | 1    | 0       |
-    | offset        | distance of the first layer behind the wall curve                                        | dx   | 0.5     |
-    | layer_spacing | distance between layers                                                                  | dx   | 1.0     |
-    | spacing       | spacing of boundary particles along the wall                                             | dx   | 1.0     |
-    | det_threshold | below this abs(det A) the ghost density falls back to Shepard (DualSPHysics: 1e-3)       | 1    | 0.001   |
-    | clamp_density | clamp the boundary density to >= rho0 after the extrapolation (DBC's clamp; off = paper) | bool | false   |
+    | parameter     | meaning                                                                                                                         | unit | default |
+    |---------------|---------------------------------------------------------------------------------------------------------------------------------|------|---------|
+    | layers        | boundary-particle layers; 0 = as many as the kernel support needs                                                               | 1    | 0       |
+    | offset        | distance of the first layer behind the wall curve                                                                               | dx   | 0.5     |
+    | layer_spacing | distance between layers                                                                                                         | dx   | 1.0     |
+    | spacing       | spacing of boundary particles along the wall                                                                                    | dx   | 1.0     |
+    | det_threshold | below this abs(det A) the ghost density falls back to Shepard (DualSPHysics: 1e-3)                                              | 1    | 0.001   |
+    | clamp_density | clamp the boundary density to >= rho0 after the extrapolation (DBC's clamp, DualSPHysics); false = the extrapolation as written | bool | true    |
 
 Example
     "boundary": {"name": "mdbc", "params": {"det_threshold": 1e-3}}

@@ -69,6 +69,7 @@ TEST(BadInput, EachInvalidScenarioGivesOneMessageAndExitCode2) {
       {"huge_gamma", [](auto& j) { j["physics"] = {{"gamma", 1e300}}; }, {"/physics/gamma", "must lie in [1"}},
       {"huge_c0_factor", [](auto& j) { j["physics"] = {{"c0_factor", 1e300}}; }, {"/physics/c0_factor", "must lie in [1"}},
       {"negative_alpha", [](auto& j) { j["physics"] = {{"alpha", -0.1}}; }, {"/physics/alpha", "must lie in"}},
+      {"negative_background_pressure", [](auto& j) { j["physics"] = {{"background_pressure", -100.0}}; }, {"/physics/background_pressure", "must lie in [0"}},
       {"tiny_h_over_dx", [](auto& j) { j["resolution"]["h_over_dx"] = 0.1; }, {"/resolution/h_over_dx", "must lie in [1"}},
       {"cfl_above_one", [](auto& j) { j["time"]["cfl"] = 2.0; }, {"/time/cfl", "must lie in"}},
   };
