@@ -22,7 +22,7 @@ Description
       free slip:   no viscous term against the wall
     The core's pair terms then use the wall particle's mass m_w = ρ0 dx² (the fluid's), ρ_w, p_w and
     c_w = c(ρ_w): momentum −m_w (p_i/ρ_i² + p_w/ρ_w² + Π_iw) ∇_iW_iw, continuity m_w v_iw·∇_iW_iw.
-    That is the core's symmetric form, not the paper's eq. 24 (inter-particle-averaged pressure,
+    That is the core's symmetric form, not the paper's momentum equation (inter-particle-averaged pressure,
     volumes V_i² + V_w²); the wall particles are what the paper prescribes, the pair terms are the
     core's, the same for every treatment. δ-SPH (if on) does not act between fluid and wall.
     Option `clip_negative_pressure` sets p_w ← max(p_w, 0) (what TrixiParticles calls
