@@ -7,6 +7,8 @@
 //   Π_ij = (−α c̄ φ + β φ²)/ρ̄  if v_ij·x_ij < 0, φ = h v_ij·x_ij/(r² + ϕ²), ϕ = 0.1h   (eqs. 2.44–2.49)
 //   δ-SPH (Molteni & Colagrossi 2009, eq. 9): dρ_i/dt += δ h c0 Σ_j 2(ρ_j − ρ_i) (x_ji·∇_iW_ij)/(r²+ϕ²) V_j;
 //   variant Fourtakas et al. (2019): ρ_j − ρ_i → (ρ_j − ρ_i) − (ρ_j^H − ρ_i^H), ρ^H hydrostatic
+// Wall particles that join the sums are neighbours j with their own m, ρ, p, c; Π_iw takes the
+// velocity WallParticles::viscosity selects (plugin_api.hpp); δ-SPH stays fluid–fluid.
 //
 // Each pair is evaluated once (the forward half of the cell stencil, neighbour_grid.hpp) and added
 // to both particles with the pair term's sign: F_ji = −F_ij exactly for equal masses. The pair loop
@@ -18,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <type_traits>
 #include <vector>
 
 #include "wallbench/lanes.hpp"
@@ -211,31 +214,49 @@ void compute_rates_impl(const K& kernel, const Physics& ph, const FluidParticles
 
     // Wall particles that join the sums: the same equations with the wall particle's state. Their
     // whole contribution (pressure, viscosity, continuity) is booked as wall terms for the ledger.
+    // The viscous term's wall velocity (API 3, WallViscosity) is a compile-time mode of the loop:
+    // the continuity velocity (same_velocity: the expressions of API 2 exactly, so the compiler
+    // contracts them as before and the results are bit-identical), the set's own (vvx, vvy), or no
+    // viscous term at all (none: free slip).
     double wax = 0, way = 0, wdrho = 0;
     if (with_wall) {
       const double xi = s.x[k], yi = s.y[k], vxi = s.vx[k], vyi = s.vy[k], rhoi = s.rho[k], ci = s.c[k];
       const double pi_rho2 = s.p_over_rho2[k];
       const double* wx = wall->x.data(); const double* wy = wall->y.data();
       const double* wvx = wall->vx.data(); const double* wvy = wall->vy.data();
+      const double* wvvx = wall->vvx.data(); const double* wvvy = wall->vvy.data();
       const double* wrho = wall->rho.data(); const double* wp = wall->p.data();
       const double* wc = wall->c.data(); const double* wm = wall->mass.data();
-      wgrid->for_each_neighbour(xi, yi, wx, wy, support, [&](std::uint32_t b, double dx, double dy, double r2) {
-        if (r2 <= 0.0) return;
-        const double fr = kernel.dw_dr_over_r(std::sqrt(r2));
-        const double gx = dx * fr, gy = dy * fr;
-        const double dvx = vxi - wvx[b], dvy = vyi - wvy[b];
-        const double mb = wm[b];
-        wdrho += mb * (dvx * gx + dvy * gy);
-        double pterm = pi_rho2 + wp[b] / (wrho[b] * wrho[b]);
-        const double vdotx = dvx * dx + dvy * dy;
-        if (vdotx < 0.0) {
-          const double mu = h * vdotx / (r2 + eta2);
-          pterm += (-alpha * 0.5 * (ci + wc[b]) * mu + beta * mu * mu) / (0.5 * (rhoi + wrho[b]));
-          mu_max = std::max(mu_max, -mu);
-        }
-        wax -= mb * pterm * gx;
-        way -= mb * pterm * gy;
-      });
+      auto pairs = [&](auto mode) {
+        constexpr WallViscosity kMode = decltype(mode)::value;
+        wgrid->for_each_neighbour(xi, yi, wx, wy, support, [&](std::uint32_t b, double dx, double dy, double r2) {
+          if (r2 <= 0.0) return;
+          const double fr = kernel.dw_dr_over_r(std::sqrt(r2));
+          const double gx = dx * fr, gy = dy * fr;
+          const double dvx = vxi - wvx[b], dvy = vyi - wvy[b];
+          const double mb = wm[b];
+          wdrho += mb * (dvx * gx + dvy * gy);
+          double pterm = pi_rho2 + wp[b] / (wrho[b] * wrho[b]);
+          if constexpr (kMode != WallViscosity::none) {
+            double vdotx;
+            if constexpr (kMode == WallViscosity::same_velocity) vdotx = dvx * dx + dvy * dy;
+            else vdotx = (vxi - wvvx[b]) * dx + (vyi - wvvy[b]) * dy;
+            if (vdotx < 0.0) {
+              const double mu = h * vdotx / (r2 + eta2);
+              pterm += (-alpha * 0.5 * (ci + wc[b]) * mu + beta * mu * mu) / (0.5 * (rhoi + wrho[b]));
+              mu_max = std::max(mu_max, -mu);
+            }
+          }
+          wax -= mb * pterm * gx;
+          way -= mb * pterm * gy;
+        });
+      };
+      using Same = std::integral_constant<WallViscosity, WallViscosity::same_velocity>;
+      using Own = std::integral_constant<WallViscosity, WallViscosity::own_velocity>;
+      using None = std::integral_constant<WallViscosity, WallViscosity::none>;
+      if (wall->viscosity == WallViscosity::own_velocity) pairs(Own{});
+      else if (wall->viscosity == WallViscosity::none) pairs(None{});
+      else pairs(Same{});
     }
     out.wall.ax[i] = wax; out.wall.ay[i] = way; out.wall.drho[i] = wdrho;
     out.mu_max[i] = mu_max;
