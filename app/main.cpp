@@ -29,16 +29,15 @@ int list_plugins(bool as_json, bool as_markdown, const std::vector<std::string>&
   std::vector<std::filesystem::path> folders(paths.begin(), paths.end());
   host.discover(folders, {});
   if (as_markdown) {  // each plugin's Usage table, as its header carries it
-    for (const auto& p : host.plugins())
-      std::cout << "### " << p->info().name << "\n\n" << wallbench::usage_table(p->info()) << '\n';
+    for (const auto& p : host.plugins()) std::cout << "### " << p->info().name << "\n\n" << wallbench::usage_table(p->info()) << '\n';
   } else if (as_json) {
     nlohmann::json all = nlohmann::json::array();
     for (const auto& p : host.plugins()) all.push_back(p->describe());
     std::cout << all.dump(2) << '\n';
   } else {
     for (const auto& p : host.plugins()) {
-      std::cout << p->info().name << "  " << p->info().version << "  (API " << p->api_version() << ")  " << p->path().string()
-                << "\n    " << p->info().summary << "\n    " << p->info().reference << '\n';
+      std::cout << p->info().name << "  " << p->info().version << "  (API " << p->api_version() << ")  " << p->path().string() << "\n    "
+                << p->info().summary << "\n    " << p->info().reference << '\n';
       const auto& c = p->info().containers;
       std::cout << "    containers: corners of " << c.min_corner_angle_deg << "° or wider, "
                 << (c.reentrant_corners ? "re-entrant corners" : "no re-entrant corner")

@@ -22,8 +22,7 @@ std::string type_name(const nlohmann::json& v) {
 
 }  // namespace
 
-ParameterSet ParameterSet::resolve(const std::vector<ParameterSpec>& specs, const nlohmann::json& given,
-                                   const std::string& where) {
+ParameterSet ParameterSet::resolve(const std::vector<ParameterSpec>& specs, const nlohmann::json& given, const std::string& where) {
   ParameterSet set;
   set.where_ = where;
   for (const auto& s : specs) set.values_[s.name] = s.default_value;
@@ -35,13 +34,10 @@ ParameterSet ParameterSet::resolve(const std::vector<ParameterSpec>& specs, cons
     const ParameterSpec* spec = nullptr;
     for (const auto& s : specs)
       if (s.name == it.key()) spec = &s;
-    if (!spec)
-      throw InputError(where + "/" + it.key(), "unknown parameter '" + it.key() + "'",
-                       "known parameters: " + known_names(specs));
+    if (!spec) throw InputError(where + "/" + it.key(), "unknown parameter '" + it.key() + "'", "known parameters: " + known_names(specs));
     const auto& d = spec->default_value;
     const auto& v = it.value();
-    const bool ok = (d.is_number() && v.is_number()) || (d.is_boolean() && v.is_boolean()) ||
-                    (d.is_string() && v.is_string());
+    const bool ok = (d.is_number() && v.is_number()) || (d.is_boolean() && v.is_boolean()) || (d.is_string() && v.is_string());
     if (!ok)
       throw InputError(where + "/" + it.key(), "must be " + type_name(d) + ", got " + type_name(v),
                        "default is " + d.dump() + (spec->unit.empty() ? "" : " " + spec->unit));
@@ -55,8 +51,7 @@ ParameterSet ParameterSet::resolve(const std::vector<ParameterSpec>& specs, cons
 const nlohmann::json& ParameterSet::at(const std::string& name) const {
   auto it = values_.find(name);
   if (it == values_.end())
-    throw InputError(where_, "plugin asked for undeclared parameter '" + name + "'",
-                     "declare it in the plugin's info().parameters");
+    throw InputError(where_, "plugin asked for undeclared parameter '" + name + "'", "declare it in the plugin's info().parameters");
   return *it;
 }
 
@@ -64,8 +59,7 @@ double ParameterSet::number(const std::string& name) const { return at(name).get
 
 int ParameterSet::integer(const std::string& name) const {
   const double v = number(name);
-  if (std::floor(v) != v)
-    throw InputError(where_ + "/" + name, "must be an integer, got " + at(name).dump(), "give a whole number");
+  if (std::floor(v) != v) throw InputError(where_ + "/" + name, "must be an integer, got " + at(name).dump(), "give a whole number");
   // Beyond int the cast is undefined: 1e300 became INT_MIN and the plugin's own check named that.
   if (!(std::abs(v) <= 2147483647.0))
     throw InputError(where_ + "/" + name, "must be an integer of ordinary size, got " + at(name).dump(),
@@ -82,8 +76,7 @@ double ParameterSet::number_in(const std::string& name, double lo, double hi) co
   if (!(v >= lo && v <= hi)) {
     std::ostringstream range;
     range << "[" << lo << ", " << hi << "]";
-    throw InputError(where_ + "/" + name, "value " + at(name).dump() + " is outside " + range.str(),
-                     "choose a value in " + range.str());
+    throw InputError(where_ + "/" + name, "value " + at(name).dump() + " is outside " + range.str(), "choose a value in " + range.str());
   }
   return v;
 }

@@ -15,8 +15,8 @@ std::string fixed(double v, int digits) {
 }
 
 std::string describe(const geometry::Corner& c) {
-  return std::string(c.reentrant() ? "re-entrant corner" : "corner") + " at (" + fixed(c.point.x, 4) + ", " +
-         fixed(c.point.y, 4) + ") m with " + fixed(c.interior_angle_deg, 1) + "° between the walls";
+  return std::string(c.reentrant() ? "re-entrant corner" : "corner") + " at (" + fixed(c.point.x, 4) + ", " + fixed(c.point.y, 4) +
+         ") m with " + fixed(c.interior_angle_deg, 1) + "° between the walls";
 }
 
 }  // namespace

@@ -14,11 +14,17 @@ using Curve = std::vector<std::pair<double, double>>;
 // Ordinary least squares y = a + b x (Gauss; e.g. Press et al., Numerical Recipes, §15.2), in the
 // centred form b = Σ(x − x̄)(y − ȳ) / Σ(x − x̄)², a = ȳ − b x̄, which avoids the cancellation of
 // the raw-moment form Σxy − n x̄ ȳ when x̄ is large compared with the spread of x.
-struct LineFit { double a = NAN, b = NAN; int n = 0; };
+struct LineFit {
+  double a = NAN, b = NAN;
+  int n = 0;
+};
 
 class LineAccumulator {
  public:
-  void add(double x, double y) { xs_.push_back(x); ys_.push_back(y); }
+  void add(double x, double y) {
+    xs_.push_back(x);
+    ys_.push_back(y);
+  }
   int size() const { return static_cast<int>(xs_.size()); }
   // Degenerate (NaN): fewer than `min_points`, or every x the same (zero variance: no slope).
   LineFit fit(int min_points) const {
@@ -26,9 +32,12 @@ class LineAccumulator {
     f.n = size();
     if (f.n < min_points || f.n < 2) return f;
     const auto [lo, hi] = std::minmax_element(xs_.begin(), xs_.end());
-    if (!(*hi > *lo)) return f;   // exact test on the range: a mean of equal values need not round back
+    if (!(*hi > *lo)) return f;  // exact test on the range: a mean of equal values need not round back
     double xm = 0, ym = 0;
-    for (int i = 0; i < f.n; ++i) { xm += xs_[i]; ym += ys_[i]; }
+    for (int i = 0; i < f.n; ++i) {
+      xm += xs_[i];
+      ym += ys_[i];
+    }
     xm /= f.n;
     ym /= f.n;
     double sxx = 0, sxy = 0;
@@ -67,7 +76,10 @@ double mean_of_finite(const std::vector<HydrostaticFieldSample>& samples, double
   double sum = 0;
   int count = 0;
   for (const auto& s : samples)
-    if (std::isfinite(s.*field)) { sum += s.*field; ++count; }
+    if (std::isfinite(s.*field)) {
+      sum += s.*field;
+      ++count;
+    }
   return count ? sum / count : NAN;
 }
 
@@ -97,8 +109,8 @@ CurveError compare_curve(const Curve& sim, const Curve& ref, double T_max, doubl
   return e;
 }
 
-FluidFieldView::FluidFieldView(const std::vector<double>& x_, const std::vector<double>& y_,
-                               const std::vector<double>& p_, const std::vector<double>& clearance_)
+FluidFieldView::FluidFieldView(const std::vector<double>& x_, const std::vector<double>& y_, const std::vector<double>& p_,
+                               const std::vector<double>& clearance_)
     : x(x_.data()), y(y_.data()), p(p_.data()), clearance(clearance_.data()), n(x_.size()) {
   if (y_.size() != n || p_.size() != n || clearance_.size() != n)
     throw std::invalid_argument("FluidFieldView: x, y, p and clearance must have the same length");
@@ -116,7 +128,7 @@ HydrostaticFieldSample hydrostatic_field(const FluidFieldView& f, const Hydrosta
   // the antisymmetric SPH momentum equation.) Every wall treatment must carry the weight to ~1 %
   // once the start-up transient has settled; this is a sanity check, not a discriminating figure.
   if (g > 0 && in.fluid_mass > 0) {
-    const double up_force = -(in.wall_fx * in.gx + in.wall_fy * in.gy) / g;   // F·(−ĝ)
+    const double up_force = -(in.wall_fx * in.gx + in.wall_fy * in.gy) / g;  // F·(−ĝ)
     out.wall_load_rel_error = up_force / (in.fluid_mass * g) - 1.0;
   }
 
@@ -128,7 +140,7 @@ HydrostaticFieldSample hydrostatic_field(const FluidFieldView& f, const Hydrosta
       y_max = std::max(y_max, f.y[i]);
       z_min = std::min(z_min, f.y[i] - in.bottom);
     }
-  if (!std::isfinite(y_max)) return out;   // empty window: every windowed figure stays NaN
+  if (!std::isfinite(y_max)) return out;  // empty window: every windowed figure stays NaN
 
   // ---- 1. free-surface height η ----
   // The top layer: particles within half a spacing of the highest one (one lattice row; a resting
@@ -138,7 +150,10 @@ HydrostaticFieldSample hydrostatic_field(const FluidFieldView& f, const Hydrosta
   double y_top = 0;
   int n_top = 0;
   for (std::size_t i = 0; i < f.n; ++i)
-    if (in_window(i) && f.y[i] > y_max - 0.5 * in.dx) { y_top += f.y[i]; ++n_top; }
+    if (in_window(i) && f.y[i] > y_max - 0.5 * in.dx) {
+      y_top += f.y[i];
+      ++n_top;
+    }
   out.top_layer_particles = n_top;
   const double eta = y_top / n_top - in.bottom + 0.5 * in.dx;
   out.free_surface_height = eta;
@@ -171,8 +186,8 @@ HydrostaticFieldSample hydrostatic_field(const FluidFieldView& f, const Hydrosta
   out.expected_intercept = rho0_g * eta;
   out.expected_slope = -rho0_g;
   if (std::isfinite(fit.a) && rho0_g > 0 && eta > 0) {
-    out.intercept_rel_error = fit.a / (rho0_g * eta) - 1.0;   // p(0) extrapolated vs ρ0 g η
-    out.slope_rel_error = -fit.b / rho0_g - 1.0;              // −b vs ρ0 g
+    out.intercept_rel_error = fit.a / (rho0_g * eta) - 1.0;  // p(0) extrapolated vs ρ0 g η
+    out.slope_rel_error = -fit.b / rho0_g - 1.0;             // −b vs ρ0 g
   }
 
   // ---- 4. the particle row next to the bottom wall ----
@@ -186,13 +201,16 @@ HydrostaticFieldSample hydrostatic_field(const FluidFieldView& f, const Hydrosta
   for (std::size_t i = 0; i < f.n; ++i) {
     if (!in_window(i)) continue;
     const double z = f.y[i] - in.bottom;
-    if (z < z_min + 0.5 * in.dx) { row_p += f.p[i]; row_z += z; ++n_row; }
+    if (z < z_min + 0.5 * in.dx) {
+      row_p += f.p[i];
+      row_z += z;
+      ++n_row;
+    }
   }
-  out.near_wall_row_particles = n_row;   // ≥ 1: the lowest particle itself qualifies
+  out.near_wall_row_particles = n_row;  // ≥ 1: the lowest particle itself qualifies
   out.near_wall_row_pressure = row_p / n_row;
   out.near_wall_row_expected = rho0_g * (eta - row_z / n_row);
-  if (out.near_wall_row_expected > 0)
-    out.near_wall_row_anomaly = out.near_wall_row_pressure / out.near_wall_row_expected - 1.0;
+  if (out.near_wall_row_expected > 0) out.near_wall_row_anomaly = out.near_wall_row_pressure / out.near_wall_row_expected - 1.0;
   return out;
 }
 
@@ -243,7 +261,10 @@ FrontFit fit_front(const Curve& sim, const Curve& ref, double T_max) {
   for (int k = 0; k <= steps; ++k) {
     const double s = kShiftMin + k * kShiftStep;
     const double v = objective(s);
-    if (v < f_best) { f_best = v; s_best = s; }
+    if (v < f_best) {
+      f_best = v;
+      s_best = s;
+    }
   }
   if (std::isfinite(f_best)) {
     // Golden-section search (Kiefer 1953; Press et al., Numerical Recipes, §10.2) on the grid cells
@@ -254,12 +275,26 @@ FrontFit fit_front(const Curve& sim, const Curve& ref, double T_max) {
     double c = hi - inv_phi * (hi - lo), d = lo + inv_phi * (hi - lo);
     double fc = objective(c), fd = objective(d);
     while (hi - lo > kShiftTolerance) {
-      if (fc <= fd) { hi = d; d = c; fd = fc; c = hi - inv_phi * (hi - lo); fc = objective(c); }
-      else { lo = c; c = d; fc = fd; d = lo + inv_phi * (hi - lo); fd = objective(d); }
+      if (fc <= fd) {
+        hi = d;
+        d = c;
+        fd = fc;
+        c = hi - inv_phi * (hi - lo);
+        fc = objective(c);
+      } else {
+        lo = c;
+        c = d;
+        fc = fd;
+        d = lo + inv_phi * (hi - lo);
+        fd = objective(d);
+      }
     }
     const double s_golden = 0.5 * (lo + hi);
     const double f_golden = objective(s_golden);
-    if (f_golden <= f_best) { s_best = s_golden; f_best = f_golden; }   // never worse than the grid
+    if (f_golden <= f_best) {
+      s_best = s_golden;
+      f_best = f_golden;
+    }  // never worse than the grid
     const CurveError es = compare_curve(sim, ref, T_max, s_best);
     out.time_shift = s_best;
     out.rms_shifted = es.rms;
@@ -285,7 +320,7 @@ FrontFit fit_front(const Curve& sim, const Curve& ref, double T_max) {
     out.window_T_hi = t_hi;
     out.slope_ref = ref_line.fit(2).b;
     out.slope_sim_at_ref = sim_at_ref.fit(2).b;
-    LineAccumulator sim_line;   // the simulated samples themselves inside the window
+    LineAccumulator sim_line;  // the simulated samples themselves inside the window
     for (const auto& [t, z] : sim)
       if (t >= t_lo && t <= t_hi) sim_line.add(t, z);
     out.slope_sim = sim_line.fit(2).b;

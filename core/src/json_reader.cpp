@@ -40,7 +40,8 @@ double JsonReader::number(const std::string& key, double default_value) {
   double out = default_value;
   if (v) {
     if (!v->is_number())
-      throw InputError(path(key), "must be a number, got " + describe_type(*v), "write a number, e.g. " + nlohmann::json(default_value).dump());
+      throw InputError(path(key), "must be a number, got " + describe_type(*v),
+                       "write a number, e.g. " + nlohmann::json(default_value).dump());
     out = v->get<double>();
     if (!std::isfinite(out)) throw InputError(path(key), "must be finite", "write a finite number");
   }
@@ -58,8 +59,7 @@ double JsonReader::required_number(const std::string& key) {
 
 double JsonReader::positive(const std::string& key, double default_value) {
   const double v = number(key, default_value);
-  if (!(v > 0.0))
-    throw InputError(path(key), "must be positive, got " + nlohmann::json(v).dump(), "give a value > 0");
+  if (!(v > 0.0)) throw InputError(path(key), "must be positive, got " + nlohmann::json(v).dump(), "give a value > 0");
   return v;
 }
 
@@ -76,8 +76,7 @@ double JsonReader::in_range(const std::string& key, double default_value, double
 
 double JsonReader::required_positive(const std::string& key) {
   const double v = required_number(key);
-  if (!(v > 0.0))
-    throw InputError(path(key), "must be positive, got " + nlohmann::json(v).dump(), "give a value > 0");
+  if (!(v > 0.0)) throw InputError(path(key), "must be positive, got " + nlohmann::json(v).dump(), "give a value > 0");
   return v;
 }
 
@@ -86,7 +85,8 @@ int JsonReader::integer(const std::string& key, int default_value) {
   if (std::floor(v) != v) throw InputError(path(key), "must be an integer, got " + nlohmann::json(v).dump(), "give a whole number");
   // Beyond int the cast below is undefined (1e300 became INT_MIN, a negative count).
   if (!(std::abs(v) <= 2147483647.0))
-    throw InputError(path(key), "must be an integer of at most 2147483647 in size, got " + nlohmann::json(v).dump(), "give a whole number of ordinary size");
+    throw InputError(path(key), "must be an integer of at most 2147483647 in size, got " + nlohmann::json(v).dump(),
+                     "give a whole number of ordinary size");
   resolved_[key] = static_cast<int>(v);
   return static_cast<int>(v);
 }
@@ -113,8 +113,7 @@ std::string JsonReader::text(const std::string& key, const std::string& default_
   return out;
 }
 
-std::string JsonReader::choice(const std::string& key, const std::string& default_value,
-                               const std::vector<std::string>& choices) {
+std::string JsonReader::choice(const std::string& key, const std::string& default_value, const std::vector<std::string>& choices) {
   const std::string v = text(key, default_value);
   std::string all;
   for (const auto& c : choices) {

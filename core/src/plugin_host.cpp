@@ -35,7 +35,8 @@ std::shared_ptr<BoundaryTreatment> LoadedPlugin::create(const ParameterSet& para
   } catch (const InputError& e) {
     throw InputError(e.where(), e.problem(), e.fix());
   } catch (const std::exception& e) {
-    throw InputError(params.where(), "plugin '" + info_.name + "' rejected its parameters: " + e.what(), "check the values against `wallbench plugins`");
+    throw InputError(params.where(), "plugin '" + info_.name + "' rejected its parameters: " + e.what(),
+                     "check the values against `wallbench plugins`");
   }
   // The deleter owns the library: the object is destroyed first, then the reference is dropped.
   std::shared_ptr<Library> keep = library_;
@@ -63,17 +64,28 @@ unsigned machine_of(const std::string& head) {  // e_machine, 16 bits at offset 
 
 std::string machine_name(unsigned m) {
   switch (m) {
-    case 3: return "x86 (32-bit)";
-    case 8: return "MIPS";
-    case 20: return "PowerPC";
-    case 21: return "PowerPC 64";
-    case 22: return "s390";
-    case 40: return "ARM (32-bit)";
-    case 62: return "x86-64";
-    case 183: return "AArch64";
-    case 243: return "RISC-V";
-    case 258: return "LoongArch";
-    default: return "ELF machine " + std::to_string(m);
+    case 3:
+      return "x86 (32-bit)";
+    case 8:
+      return "MIPS";
+    case 20:
+      return "PowerPC";
+    case 21:
+      return "PowerPC 64";
+    case 22:
+      return "s390";
+    case 40:
+      return "ARM (32-bit)";
+    case 62:
+      return "x86-64";
+    case 183:
+      return "AArch64";
+    case 243:
+      return "RISC-V";
+    case 258:
+      return "LoongArch";
+    default:
+      return "ELF machine " + std::to_string(m);
   }
 }
 
@@ -86,7 +98,9 @@ void check_library_file(const fs::path& library, const std::string& where) {
   if (!fs::is_regular_file(library, ec))
     throw InputError(where, "is not a regular file", "give the path of a built plugin library libwallbench_NAME.so");
   const std::string head = elf_header(library);
-  if (head.size() < 20 || head.compare(0, 4, "\x7f" "ELF") != 0)
+  if (head.size() < 20 || head.compare(0, 4,
+                                       "\x7f"
+                                       "ELF") != 0)
     throw InputError(where, "is not a wallbench plugin: not a shared library at all (no ELF header; a text file, or a truncated copy?)",
                      "give the path of a built plugin library libwallbench_NAME.so");
   static const std::string self = elf_header(boost::dll::program_location().string());
@@ -110,11 +124,15 @@ nlohmann::json LoadedPlugin::describe() const {
   for (const auto& p : info_.parameters)
     params.push_back({{"name", p.name}, {"default", p.default_value}, {"unit", p.unit}, {"description", p.description}});
   const ContainerSupport& c = info_.containers;
-  return {{"name", info_.name},           {"version", info_.version}, {"api_version", api_version_},
-          {"summary", info_.summary},     {"reference", info_.reference},
-          {"path", path_.string()},       {"parameters", params},
-          {"containers", {{"min_corner_angle_deg", c.min_corner_angle_deg}, {"reentrant_corners", c.reentrant_corners},
-                          {"limitation", c.limitation}}}};
+  return {{"name", info_.name},
+          {"version", info_.version},
+          {"api_version", api_version_},
+          {"summary", info_.summary},
+          {"reference", info_.reference},
+          {"path", path_.string()},
+          {"parameters", params},
+          {"containers",
+           {{"min_corner_angle_deg", c.min_corner_angle_deg}, {"reentrant_corners", c.reentrant_corners}, {"limitation", c.limitation}}}};
 }
 
 std::shared_ptr<LoadedPlugin> PluginHost::load(const fs::path& library) {
@@ -145,8 +163,8 @@ std::shared_ptr<LoadedPlugin> PluginHost::load(const fs::path& library) {
   plugin->api_version_ = *lib.api_version;
   if (plugin->api_version_ != WALLBENCH_PLUGIN_API_VERSION)
     throw InputError(where,
-                     "was built for plugin API version " + std::to_string(plugin->api_version_) +
-                         ", this wallbench speaks version " + std::to_string(WALLBENCH_PLUGIN_API_VERSION),
+                     "was built for plugin API version " + std::to_string(plugin->api_version_) + ", this wallbench speaks version " +
+                         std::to_string(WALLBENCH_PLUGIN_API_VERSION),
                      "rebuild the plugin against this wallbench's headers (find_package(wallbench)); what each API "
                      "version changed: docs/writing-a-plugin.md \"Plugin API versions\"");
   // Then the ABI tag (wallbench/plugin_abi.hpp): the same compiler and struct layouts, or no call
@@ -167,8 +185,7 @@ std::shared_ptr<LoadedPlugin> PluginHost::load(const fs::path& library) {
   }
   plugin->info_ = (*lib.info)();
   plugin->path_ = fs::absolute(library);
-  if (plugin->info_.name.empty())
-    throw InputError(where, "reports an empty plugin name", "set PluginInfo::name in info()");
+  if (plugin->info_.name.empty()) throw InputError(where, "reports an empty plugin name", "set PluginInfo::name in info()");
   return plugin;
 }
 
@@ -181,8 +198,8 @@ void PluginHost::add(std::shared_ptr<LoadedPlugin> plugin) {
   for (auto& existing : plugins_) {
     if (existing->info().name == plugin->info().name) {
       if (fs::equivalent(existing->path(), plugin->path())) return;  // same file found twice
-      shadowed_.push_back("plugin '" + plugin->info().name + "' from " + plugin->path().string() +
-                          " replaces the one from " + existing->path().string());
+      shadowed_.push_back("plugin '" + plugin->info().name + "' from " + plugin->path().string() + " replaces the one from " +
+                          existing->path().string());
       existing = std::move(plugin);
       return;
     }

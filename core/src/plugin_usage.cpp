@@ -15,7 +15,8 @@ std::size_t characters(const std::string& s) {  // UTF-8: count every byte that 
 std::string usage_table(const PluginInfo& info) {
   std::vector<std::array<std::string, 4>> rows = {{"parameter", "meaning", "unit", "default"}};
   for (const auto& p : info.parameters)
-    rows.push_back({p.name, p.description, p.unit, p.default_value.is_string() ? p.default_value.get<std::string>() : p.default_value.dump()});
+    rows.push_back(
+        {p.name, p.description, p.unit, p.default_value.is_string() ? p.default_value.get<std::string>() : p.default_value.dump()});
   std::array<std::size_t, 4> width{};
   for (const auto& r : rows)
     for (int k = 0; k < 4; ++k) width[k] = std::max(width[k], characters(r[k]));

@@ -17,8 +17,7 @@ namespace {
 json finite_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 }  // namespace
 
-SensorSpec read_sensor(const json& object, const std::string& where, double default_radius, double dx,
-                       const std::string& default_name) {
+SensorSpec read_sensor(const json& object, const std::string& where, double default_radius, double dx, const std::string& default_name) {
   if (!(dx > 0.0)) throw std::invalid_argument("read_sensor: dx must be positive");
   JsonReader p(object, where);
   SensorSpec spec;
@@ -38,8 +37,7 @@ SensorSpec read_sensor(const json& object, const std::string& where, double defa
     throw InputError(p.path("face_length"), "must be >= 0, got " + json(spec.face_length).dump(),
                      "give the length of the sensitive face in metres (0 = a point sensor)");
   // Midpoint rule: spacing face_length/face_points ≤ dx/2 (the tolerance keeps 2L/dx = 3 at 3, not 4).
-  const int default_points =
-      spec.face_length > 0.0 ? std::max(1, static_cast<int>(std::ceil(2.0 * spec.face_length / dx - 1e-9))) : 1;
+  const int default_points = spec.face_length > 0.0 ? std::max(1, static_cast<int>(std::ceil(2.0 * spec.face_length / dx - 1e-9))) : 1;
   spec.face_points = p.integer("face_points", default_points);
   if (spec.face_points < 1)
     throw InputError(p.path("face_points"), "must be >= 1, got " + std::to_string(spec.face_points),
@@ -63,7 +61,8 @@ SensorSpec read_sensor(const json& object, const std::string& where, double defa
     R.enabled = true;
     R.data = r.text("data", "");
     if (R.data.empty())
-      throw InputError(r.path("data"), "is required", "give the reference CSV, relative to the scenario's folder, e.g. \"data/lobovsky_2014_p1.csv\"");
+      throw InputError(r.path("data"), "is required",
+                       "give the reference CSV, relative to the scenario's folder, e.g. \"data/lobovsky_2014_p1.csv\"");
     const bool has_window = r.has("window_T");
     const auto w = r.numbers("window_T", 2, {});
     if (has_window) {
@@ -121,21 +120,22 @@ std::vector<geometry::Point2> face_point_positions(const SensorSpec& spec, geome
   return out;
 }
 
-FaceReading face_average(const SensorSpec& spec, geometry::Point2 tangent,
-                         const std::function<double(double, double)>& pressure_at) {
+FaceReading face_average(const SensorSpec& spec, geometry::Point2 tangent, const std::function<double(double, double)>& pressure_at) {
   FaceReading r;
   double sum = 0.0;
   for (const auto& q : face_point_positions(spec, tangent)) {
     const double v = pressure_at(q.x, q.y);
     ++r.points;
-    if (std::isfinite(v)) { sum += v; ++r.wet_points; }  // dry (NaN): ambient, 0 Pa gauge
+    if (std::isfinite(v)) {
+      sum += v;
+      ++r.wet_points;
+    }  // dry (NaN): ambient, 0 Pa gauge
   }
   r.value = r.points ? sum / r.points : 0.0;
   return r;
 }
 
-FaceReading face_average(const SensorSpec& spec, geometry::Point2 tangent, const FluidArraysView& fluid,
-                         Kernel::Type type) {
+FaceReading face_average(const SensorSpec& spec, geometry::Point2 tangent, const FluidArraysView& fluid, Kernel::Type type) {
   return face_average(spec, tangent, [&](double x, double y) { return shepard_pressure(fluid, type, x, y, spec.radius); });
 }
 
@@ -147,7 +147,10 @@ SensorSampler::SensorSampler(double sample_rate_hz) : rate_(sample_rate_hz) {
 }
 
 void SensorSampler::add(double t, double value) {
-  if (rate_ == 0.0) { samples_.push_back({t, value}); return; }
+  if (rate_ == 0.0) {
+    samples_.push_back({t, value});
+    return;
+  }
   if (!have_prev_) {
     have_prev_ = true;
     t_prev_ = t;
@@ -158,7 +161,10 @@ void SensorSampler::add(double t, double value) {
     return;
   }
   if (t < t_prev_) throw std::invalid_argument("SensorSampler::add: time went backwards");
-  if (t == t_prev_) { v_prev_ = value; return; }  // the latest value at that time wins
+  if (t == t_prev_) {
+    v_prev_ = value;
+    return;
+  }  // the latest value at that time wins
   integrate(t_prev_, v_prev_, t, value);
   t_prev_ = t;
   v_prev_ = value;
@@ -166,15 +172,23 @@ void SensorSampler::add(double t, double value) {
 
 nlohmann::json SensorSampler::state() const {
   std::vector<double> t, v;
-  for (const auto& smp : samples_) { t.push_back(smp.t); v.push_back(smp.value); }
-  return {{"rate_hz", rate_}, {"have_prev", have_prev_}, {"t_prev", t_prev_}, {"v_prev", v_prev_}, {"window", window_},
-          {"integral", integral_}, {"covered", covered_}, {"t", t}, {"value", v}};
+  for (const auto& smp : samples_) {
+    t.push_back(smp.t);
+    v.push_back(smp.value);
+  }
+  return {{"rate_hz", rate_},  {"have_prev", have_prev_}, {"t_prev", t_prev_},   {"v_prev", v_prev_},
+          {"window", window_}, {"integral", integral_},   {"covered", covered_}, {"t", t},
+          {"value", v}};
 }
 
 void SensorSampler::restore(const nlohmann::json& j) {
   if (j.at("rate_hz").get<double>() != rate_) throw std::invalid_argument("SensorSampler::restore: a different sample rate");
-  have_prev_ = j.at("have_prev"); t_prev_ = j.at("t_prev"); v_prev_ = j.at("v_prev"); window_ = j.at("window");
-  integral_ = j.at("integral"); covered_ = j.at("covered");
+  have_prev_ = j.at("have_prev");
+  t_prev_ = j.at("t_prev");
+  v_prev_ = j.at("v_prev");
+  window_ = j.at("window");
+  integral_ = j.at("integral");
+  covered_ = j.at("covered");
   const auto t = j.at("t").get<std::vector<double>>(), v = j.at("value").get<std::vector<double>>();
   if (t.size() != v.size()) throw std::invalid_argument("SensorSampler::restore: samples and times differ in number");
   samples_.clear();
@@ -218,18 +232,24 @@ void first_peak(const Curve& c, const std::array<double, 2>& window, double& pea
   peak = peak_T = NAN;
   double arrival = NAN;
   for (const auto& [T, y] : c)
-    if (T >= window[0] && T <= window[1] && y > kArrivalThreshold) { arrival = T; break; }
+    if (T >= window[0] && T <= window[1] && y > kArrivalThreshold) {
+      arrival = T;
+      break;
+    }
   if (!std::isfinite(arrival)) return;
   for (const auto& [T, y] : c) {
     if (T < arrival) continue;
     if (T > arrival + kFirstPeakSpan) break;
-    if (!std::isfinite(peak) || y > peak) { peak = y; peak_T = T; }
+    if (!std::isfinite(peak) || y > peak) {
+      peak = y;
+      peak_T = T;
+    }
   }
 }
 }  // namespace
 
-SensorScore score_sensor(const std::vector<SensorSample>& samples, const std::vector<std::pair<double, double>>& reference,
-                         double rho_g_H, double sqrt_g_over_H, std::array<double, 2> window_T) {
+SensorScore score_sensor(const std::vector<SensorSample>& samples, const std::vector<std::pair<double, double>>& reference, double rho_g_H,
+                         double sqrt_g_over_H, std::array<double, 2> window_T) {
   if (!(rho_g_H > 0.0) || !(sqrt_g_over_H > 0.0)) throw std::invalid_argument("score_sensor: rho g H and sqrt(g/H) must be positive");
   SensorScore s;
   s.window_T = window_T;

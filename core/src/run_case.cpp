@@ -56,7 +56,10 @@ std::string file_hash(const fs::path& p) {  // FNV-1a 64: identifies the exact p
   std::uint64_t h = 1469598103934665603ull;
   char buf[65536];
   while (in.read(buf, sizeof buf) || in.gcount() > 0) {
-    for (std::streamsize i = 0; i < in.gcount(); ++i) { h ^= static_cast<unsigned char>(buf[i]); h *= 1099511628211ull; }
+    for (std::streamsize i = 0; i < in.gcount(); ++i) {
+      h ^= static_cast<unsigned char>(buf[i]);
+      h *= 1099511628211ull;
+    }
     if (!in) break;
   }
   std::ostringstream s;
@@ -100,8 +103,13 @@ field_validation::HydrostaticFieldSample hydrostatic_sample(const Simulation& si
   for (std::size_t i = 0; i < f.size(); ++i) clearance[i] = s.container->signed_distance({f.x[i], f.y[i]});
   field_validation::HydrostaticInput in;
   in.bottom = s.container->lowest_height({ph.gx, ph.gy});
-  in.gx = ph.gx; in.gy = ph.gy; in.rho0 = ph.eos.rho0; in.dx = ph.dx; in.support = ph.kernel.support();
-  in.x_min = s.hydrostatic.x_min; in.x_max = s.hydrostatic.x_max;
+  in.gx = ph.gx;
+  in.gy = ph.gy;
+  in.rho0 = ph.eos.rho0;
+  in.dx = ph.dx;
+  in.support = ph.kernel.support();
+  in.x_min = s.hydrostatic.x_min;
+  in.x_max = s.hydrostatic.x_max;
   sim.wall_force(in.wall_fx, in.wall_fy);
   in.fluid_mass = sim.total_mass();
   return field_validation::hydrostatic_field(field_validation::FluidFieldView(f.x, f.y, f.p, clearance), in);
@@ -112,10 +120,17 @@ SeriesRow sample(Simulation& sim) {
   const auto& s = sim.scenario();
   const auto& L = sim.ledger();
   SeriesRow r{};
-  r.t = sim.time(); r.step = sim.steps(); r.dt = sim.dt();
-  r.kinetic = L.kinetic; r.potential = L.potential; r.internal = L.internal;
-  r.dissipated = L.dissipated; r.wall_work = L.wall_work(); r.residual = L.residual();
-  r.wall_work_force = L.wall_work_force; r.wall_work_constraint = L.wall_work_constraint;
+  r.t = sim.time();
+  r.step = sim.steps();
+  r.dt = sim.dt();
+  r.kinetic = L.kinetic;
+  r.potential = L.potential;
+  r.internal = L.internal;
+  r.dissipated = L.dissipated;
+  r.wall_work = L.wall_work();
+  r.residual = L.residual();
+  r.wall_work_force = L.wall_work_force;
+  r.wall_work_constraint = L.wall_work_constraint;
   r.mass = sim.total_mass();
   sim.momentum(r.px, r.py, r.angular);
   r.outside_now = sim.penetration().outside_now;
@@ -125,12 +140,12 @@ SeriesRow sample(Simulation& sim) {
   r.max_depth_over_dx = sim.penetration().max_depth / s.physics.dx;
   r.fluid_top = diagnostics::fluid_top(sim);
   r.front_x = diagnostics::front_x(sim);
-  r.residual_height = diagnostics::residual_height(sim, s.residual_height.enabled ? s.residual_height.origin_x
-                                                                                   : s.container->lower_left().x);
+  r.residual_height =
+      diagnostics::residual_height(sim, s.residual_height.enabled ? s.residual_height.origin_x : s.container->lower_left().x);
   for (const auto& p : s.probes) r.probes.push_back(sensor_reading(sim, p));
   if (s.hydrostatic.enabled) {
     r.max_speed = diagnostics::max_speed(sim);
-    r.hydrostatic = hydrostatic_sample(sim);               // every row, for series.csv
+    r.hydrostatic = hydrostatic_sample(sim);                   // every row, for series.csv
     r.hydrostatic_sampled = r.t >= s.hydrostatic.settle_time;  // averaged into the summary
   }
   return r;
@@ -146,30 +161,46 @@ json validation(const Scenario& s, const std::vector<SeriesRow>& rows, const std
     const double n2 = sf.column_height / sf.column_width;  // Martin & Moyce: column n²a high, a wide; T = t·√(n² g / a)
     std::vector<std::pair<double, double>> curve;
     for (const auto& r : rows)
-      if (std::isfinite(r.front_x)) curve.emplace_back(r.t * std::sqrt(n2 * g / sf.column_width), (r.front_x - sf.origin_x) / sf.column_width);
+      if (std::isfinite(r.front_x))
+        curve.emplace_back(r.t * std::sqrt(n2 * g / sf.column_width), (r.front_x - sf.origin_x) / sf.column_width);
     const auto e = field_validation::fit_front(curve, sf.reference.points, sf.t_max_nondim);
-    v["surge_front"] = {{"rms_error_Z", finite_or_null(e.rms)}, {"max_error_Z", finite_or_null(e.max)}, {"points", e.points},
-                        {"time_shift_T", finite_or_null(e.time_shift)}, {"rms_error_Z_shifted", finite_or_null(e.rms_shifted)},
-                        {"points_shifted", e.points_shifted}, {"slope_dZdT", finite_or_null(e.slope_sim_at_ref)},
+    v["surge_front"] = {{"rms_error_Z", finite_or_null(e.rms)},
+                        {"max_error_Z", finite_or_null(e.max)},
+                        {"points", e.points},
+                        {"time_shift_T", finite_or_null(e.time_shift)},
+                        {"rms_error_Z_shifted", finite_or_null(e.rms_shifted)},
+                        {"points_shifted", e.points_shifted},
+                        {"slope_dZdT", finite_or_null(e.slope_sim_at_ref)},
                         {"slope_dZdT_reference", finite_or_null(e.slope_ref)},
-                        {"window_T", {finite_or_null(e.window_T_lo), finite_or_null(e.window_T_hi)}}, {"n2", n2},
-                        {"T_max", sf.t_max_nondim}, {"column_width", sf.column_width}, {"column_height", sf.column_height},
-                        {"origin_x", sf.origin_x}, {"reference", sf.reference.source}, {"reference_file", sf.reference.file}};
+                        {"window_T", {finite_or_null(e.window_T_lo), finite_or_null(e.window_T_hi)}},
+                        {"n2", n2},
+                        {"T_max", sf.t_max_nondim},
+                        {"column_width", sf.column_width},
+                        {"column_height", sf.column_height},
+                        {"origin_x", sf.origin_x},
+                        {"reference", sf.reference.source},
+                        {"reference_file", sf.reference.file}};
   }
   if (s.residual_height.enabled) {
     const auto& rh = s.residual_height;
     std::vector<std::pair<double, double>> curve;
     for (const auto& r : rows) curve.emplace_back(r.t * std::sqrt(g / rh.column_width), r.residual_height / rh.column_height);
     const auto e = field_validation::compare_curve(curve, rh.reference.points, rh.tau_max);
-    v["residual_height"] = {{"rms_error_H", finite_or_null(e.rms)}, {"max_error_H", finite_or_null(e.max)}, {"points", e.points},
-                            {"tau_max", rh.tau_max}, {"reference", rh.reference.source}};
+    v["residual_height"] = {{"rms_error_H", finite_or_null(e.rms)},
+                            {"max_error_H", finite_or_null(e.max)},
+                            {"points", e.points},
+                            {"tau_max", rh.tau_max},
+                            {"reference", rh.reference.source}};
   }
   if (s.hydrostatic.enabled) {
     const auto& hs = s.hydrostatic;
     double vmax = 0;
     std::vector<field_validation::HydrostaticFieldSample> samples;
     for (const auto& r : rows)
-      if (r.hydrostatic_sampled) { samples.push_back(r.hydrostatic); vmax = std::max(vmax, r.max_speed); }
+      if (r.hydrostatic_sampled) {
+        samples.push_back(r.hydrostatic);
+        vmax = std::max(vmax, r.max_speed);
+      }
     const std::size_t count = samples.size();
     json field = field_validation::summarise_hydrostatic(samples);
     field["settle_time"] = hs.settle_time;
@@ -206,13 +237,18 @@ json fair_start(const Simulation& sim, const std::vector<SeriesRow>& rows, doubl
     json gates = json::array();
     for (const auto& g : sim.scenario().settle.gates)
       gates.push_back(std::string(g.axis == 0 ? "x_" : "y_") + (g.side > 0 ? "max" : "min") + " of block " + std::to_string(g.block));
-    settle.update({{"duration_s", st.duration}, {"steps", st.steps}, {"ended_by", st.ended_by}, {"wall_seconds", settle_seconds},
-                   {"damping_time_s", sim.scenario().settle.damping_time}, {"gates", gates},
+    settle.update({{"duration_s", st.duration},
+                   {"steps", st.steps},
+                   {"ended_by", st.ended_by},
+                   {"wall_seconds", settle_seconds},
+                   {"damping_time_s", sim.scenario().settle.damping_time},
+                   {"gates", gates},
                    {"kinetic_at_release_rel", finite_or_null(st.kinetic_at_release / e0)},
                    {"kinetic_threshold_rel", finite_or_null(st.kinetic_threshold / e0)},
                    {"wall_work_force_rel", finite_or_null(st.wall_work_force / e0)},
                    {"wall_work_constraint_rel", finite_or_null(st.wall_work_constraint / e0)},
-                   {"crossings", st.crossings}, {"gate_corrections", st.gate_corrections},
+                   {"crossings", st.crossings},
+                   {"gate_corrections", st.gate_corrections},
                    {"outside_at_release", st.outside_at_release},
                    {"standoff_min_over_dx", finite_or_null(st.standoff_min / dx)},
                    {"standoff_first_row_over_dx", finite_or_null(st.standoff_first_row / dx)}});
@@ -221,7 +257,10 @@ json fair_start(const Simulation& sim, const std::vector<SeriesRow>& rows, doubl
   json early = {{"window_s", kWorkWindow}, {"rise_window_s", kRiseWindow}};
   const SeriesRow* at = nullptr;
   for (const auto& r : rows)
-    if (r.t >= kWorkWindow - 1e-12) { at = &r; break; }
+    if (r.t >= kWorkWindow - 1e-12) {
+      at = &r;
+      break;
+    }
   if (at) {
     early["wall_work_rel"] = finite_or_null(at->wall_work / e0);
     early["wall_work_force_rel"] = finite_or_null(at->wall_work_force / e0);
@@ -241,9 +280,8 @@ void progress(const Simulation& sim, double wall_seconds, double end) {
   const double frac = sim.time() / end;
   const double eta = frac > 0 ? wall_seconds * (1.0 - frac) / frac : 0.0;
   std::fprintf(stderr, "\r  t = %.4f / %.4f s  step %lld  dt = %.2e s  outside %lld  escaped %lld  elapsed %.0f s  ETA %.0f s   ",
-               sim.time(), end, static_cast<long long>(sim.steps()), sim.dt(),
-               static_cast<long long>(sim.penetration().outside_now), static_cast<long long>(sim.penetration().escaped_total),
-               wall_seconds, eta);
+               sim.time(), end, static_cast<long long>(sim.steps()), sim.dt(), static_cast<long long>(sim.penetration().outside_now),
+               static_cast<long long>(sim.penetration().escaped_total), wall_seconds, eta);
   std::fflush(stderr);
 }
 
@@ -256,8 +294,8 @@ struct RunProgress {
   bool checkpoint_at_written = false;
 };
 
-json checkpoint_of(const Simulation& sim, const Scenario& scenario, const ParameterSet& params, const std::string& plugin,
-                   int threads, const RunProgress& run, const SeriesWriter& series, const VtkSeries* vtk) {
+json checkpoint_of(const Simulation& sim, const Scenario& scenario, const ParameterSet& params, const std::string& plugin, int threads,
+                   const RunProgress& run, const SeriesWriter& series, const VtkSeries* vtk) {
   json rows = json::array(), sensors = json::array();
   for (const auto& r : run.rows) rows.push_back(to_checkpoint(r));
   for (const auto& s : run.sensors) sensors.push_back(s.state());
@@ -266,10 +304,16 @@ json checkpoint_of(const Simulation& sim, const Scenario& scenario, const Parame
           {"plugin", {{"name", plugin}, {"parameters", params.values()}}},
           {"threads", threads},
           {"simulation", sim.checkpoint()},
-          {"run", {{"rows", rows}, {"sensors", sensors}, {"mass0", run.mass0}, {"next_series", run.next_series},
-                   {"next_frame", run.next_frame}, {"next_checkpoint", run.next_checkpoint},
-                   {"checkpoint_at_written", run.checkpoint_at_written}, {"series_bytes", series.bytes()},
-                   {"vtk", vtk ? vtk->state() : json(nullptr)}}}};
+          {"run",
+           {{"rows", rows},
+            {"sensors", sensors},
+            {"mass0", run.mass0},
+            {"next_series", run.next_series},
+            {"next_frame", run.next_frame},
+            {"next_checkpoint", run.next_checkpoint},
+            {"checkpoint_at_written", run.checkpoint_at_written},
+            {"series_bytes", series.bytes()},
+            {"vtk", vtk ? vtk->state() : json(nullptr)}}}};
 }
 
 // A checkpoint resumes only the run that wrote it: same scenario (every resolved key), plugin and
@@ -280,7 +324,8 @@ void check_checkpoint_matches(const json& cp, const Scenario& scenario, const Pa
     if (was == now) return;
     const json patch = json::diff(was, now);
     const std::string path = patch.empty() ? "" : patch[0].value("path", "");
-    throw InputError(file.string(), "was written by a run with another " + what + " (first difference at " + (path.empty() ? "/" : path) + ")",
+    throw InputError(file.string(),
+                     "was written by a run with another " + what + " (first difference at " + (path.empty() ? "/" : path) + ")",
                      "resume with the scenario, --set overrides and --boundary the run was started with (its run.json lists them)");
   };
   differ(cp.at("scenario"), scenario.resolved, "scenario");
@@ -302,8 +347,8 @@ int run_case(const RunOptions& opt) {
   PluginHost host;
   host.discover(opt.plugin_paths, scenario.plugin_files);
   const auto plugin = host.find(scenario.boundary_name, opt.boundary.empty() ? opt.scenario.string() + ": /boundary/name" : "--boundary");
-  const ParameterSet params = ParameterSet::resolve(plugin->info().parameters, scenario.boundary_params,
-                                                    opt.scenario.string() + ": /boundary/params");
+  const ParameterSet params =
+      ParameterSet::resolve(plugin->info().parameters, scenario.boundary_params, opt.scenario.string() + ": /boundary/params");
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
   const int threads = omp_get_max_threads();
   json resumed;
@@ -312,8 +357,9 @@ int run_case(const RunOptions& opt) {
     resumed = read_run_checkpoint(opt.resume, resumed_file);
     check_checkpoint_matches(resumed, scenario, params, plugin->info().name, resumed_file);
     if (resumed.at("threads").get<int>() != threads)
-      std::fprintf(stderr, "wallbench: warning: the checkpoint was written with %d thread(s), this run has %d: the particle "
-                           "state continues exactly, sums over particles may differ in their last bits (docs/core.md)\n",
+      std::fprintf(stderr,
+                   "wallbench: warning: the checkpoint was written with %d thread(s), this run has %d: the particle "
+                   "state continues exactly, sums over particles may differ in their last bits (docs/core.md)\n",
                    resumed.at("threads").get<int>(), threads);
   }
   // A resumed run continues in the folder of its checkpoint unless told otherwise.
@@ -331,15 +377,19 @@ int run_case(const RunOptions& opt) {
     // The container the plugin declares it cannot hold, then any limit its setup finds (a fitted
     // shape that does not hold the fluid), refuse the pair before it runs.
     check_container_support(*plugin, *scenario.container, opt.scenario.string() + ": /container", host.plugins());
-    if (resumed.is_null()) sim.initialise();  // includes the fair start (docs/core.md)
-    else sim.initialise_for_restore();
+    if (resumed.is_null())
+      sim.initialise();  // includes the fair start (docs/core.md)
+    else
+      sim.initialise_for_restore();
   } catch (const UnsupportedContainer& e) {
     // The refusal is this pair's result: summary.json says so (and nothing else), so that
     // `compare` shows the row as "unsupported"; the CLI prints the message and exits 2.
     const UnsupportedContainer copy(e.where(), e.problem(), e.fix());  // host-owned: the plugin may unload
     fs::create_directories(out);
     write_file_atomically(out / "summary.json",
-                          json{{"boundary", plugin->info().name}, {"scenario", scenario.name}, {"status", "unsupported"},
+                          json{{"boundary", plugin->info().name},
+                               {"scenario", scenario.name},
+                               {"status", "unsupported"},
                                {"message", copy.what()},
                                {"unsupported", {{"where", copy.where()}, {"what", copy.problem()}, {"fix", copy.fix()}}}}
                               .dump(2));
@@ -350,8 +400,9 @@ int run_case(const RunOptions& opt) {
     // A plugin that throws in its setup or during the fair start: the run failed, and says so.
     const std::string message = std::string("error before release (plugin setup or fair start): ") + e.what();
     fs::create_directories(out);
-    write_file_atomically(out / "summary.json", json{{"boundary", plugin->info().name}, {"scenario", scenario.name},
-                                                     {"status", "failed"}, {"message", message}}.dump(2));
+    write_file_atomically(
+        out / "summary.json",
+        json{{"boundary", plugin->info().name}, {"scenario", scenario.name}, {"status", "failed"}, {"message", message}}.dump(2));
     std::fprintf(stderr, "wallbench: run failed: %s\n", message.c_str());
     return kExitFailed;
   }
@@ -370,25 +421,38 @@ int run_case(const RunOptions& opt) {
                scenario.physics.kernel.name().c_str(), threads, out.c_str(),
                resumed.is_null() ? "" : (", resumed at t = " + std::to_string(sim.time()) + " s from " + resumed_file.string()).c_str());
 
-  json manifest = {
-      {"scenario_file", fs::absolute(opt.scenario).string()},
-      {"scenario", scenario.resolved},
-      {"overrides", opt.overrides},
-      {"plugin", {{"name", plugin->info().name}, {"version", plugin->info().version}, {"path", plugin->path().string()},
-                  {"hash", file_hash(plugin->path())}, {"api_version", plugin->api_version()}, {"parameters", params.values()},
-                  {"reference", plugin->info().reference}}},
-      {"core", {{"version", WALLBENCH_VERSION}, {"git_sha", WALLBENCH_GIT_SHA}}},
-      {"compiler", {{"id", "g++ " __VERSION__}, {"flags", WALLBENCH_CXX_FLAGS}}},
-      {"libraries", {{"boost", BOOST_LIB_VERSION}, {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." + std::to_string(EIGEN_MINOR_VERSION)},
-                     {"nlohmann_json", std::to_string(NLOHMANN_JSON_VERSION_MAJOR) + "." + std::to_string(NLOHMANN_JSON_VERSION_MINOR) + "." + std::to_string(NLOHMANN_JSON_VERSION_PATCH)},
-                     {"geometry", geometry::backend_version()}, {"openmp", _OPENMP}}},
-      {"threads", threads},
-      {"host", hostname()},
-      {"start_time", now_iso()},
-      {"estimate", {{"fluid_particles", estimate.fluid_particles}, {"wall_particles", estimate.wall_particles},
-                    {"time_step", estimate.time_step}, {"steps", estimate.steps}, {"particle_steps", estimate.particle_steps},
-                    {"memory_mb", estimate.memory_mb}}},
-      {"status", "running"}};
+  json manifest = {{"scenario_file", fs::absolute(opt.scenario).string()},
+                   {"scenario", scenario.resolved},
+                   {"overrides", opt.overrides},
+                   {"plugin",
+                    {{"name", plugin->info().name},
+                     {"version", plugin->info().version},
+                     {"path", plugin->path().string()},
+                     {"hash", file_hash(plugin->path())},
+                     {"api_version", plugin->api_version()},
+                     {"parameters", params.values()},
+                     {"reference", plugin->info().reference}}},
+                   {"core", {{"version", WALLBENCH_VERSION}, {"git_sha", WALLBENCH_GIT_SHA}}},
+                   {"compiler", {{"id", "g++ " __VERSION__}, {"flags", WALLBENCH_CXX_FLAGS}}},
+                   {"libraries",
+                    {{"boost", BOOST_LIB_VERSION},
+                     {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
+                                   std::to_string(EIGEN_MINOR_VERSION)},
+                     {"nlohmann_json", std::to_string(NLOHMANN_JSON_VERSION_MAJOR) + "." + std::to_string(NLOHMANN_JSON_VERSION_MINOR) +
+                                           "." + std::to_string(NLOHMANN_JSON_VERSION_PATCH)},
+                     {"geometry", geometry::backend_version()},
+                     {"openmp", _OPENMP}}},
+                   {"threads", threads},
+                   {"host", hostname()},
+                   {"start_time", now_iso()},
+                   {"estimate",
+                    {{"fluid_particles", estimate.fluid_particles},
+                     {"wall_particles", estimate.wall_particles},
+                     {"time_step", estimate.time_step},
+                     {"steps", estimate.steps},
+                     {"particle_steps", estimate.particle_steps},
+                     {"memory_mb", estimate.memory_mb}}},
+                   {"status", "running"}};
   if (!resumed.is_null())
     manifest["resumed_from"] = {{"checkpoint", fs::absolute(resumed_file).string()}, {"step", sim.steps()}, {"time", sim.time()}};
   write_file_atomically(out / "run.json", manifest.dump(2));
@@ -415,13 +479,19 @@ int run_case(const RunOptions& opt) {
     read_sensors();
     record();
     run.next_series += T.series_interval;
-    if (vtk) { vtk->write_frame(sim.time(), sim.fluid(), sim.wall()); run.next_frame += T.output_interval; }
+    if (vtk) {
+      vtk->write_frame(sim.time(), sim.fluid(), sim.wall());
+      run.next_frame += T.output_interval;
+    }
   } else {
     const json& r = resumed.at("run");
     for (const auto& row : r.at("rows")) run.rows.push_back(series_row_from_checkpoint(row));
     for (std::size_t k = 0; k < run.sensors.size(); ++k) run.sensors[k].restore(r.at("sensors").at(k));
-    run.mass0 = r.at("mass0"); run.next_series = r.at("next_series"); run.next_frame = r.at("next_frame");
-    run.next_checkpoint = r.at("next_checkpoint"); run.checkpoint_at_written = r.at("checkpoint_at_written");
+    run.mass0 = r.at("mass0");
+    run.next_series = r.at("next_series");
+    run.next_frame = r.at("next_frame");
+    run.next_checkpoint = r.at("next_checkpoint");
+    run.checkpoint_at_written = r.at("checkpoint_at_written");
     series = std::make_unique<SeriesWriter>(out / "series.csv", scenario.probes, scenario.hydrostatic.enabled,
                                             r.at("series_bytes").get<std::uint64_t>());
     if (vtk) vtk->restore(r.at("vtk"));
@@ -436,8 +506,8 @@ int run_case(const RunOptions& opt) {
   if (sim.settle_report().diverged) {
     status = "diverged";
     message = (sim.divergence().reason.empty() ? std::string("the state became non-finite") : sim.divergence().reason) +
-              " in the settle phase before release, at settle step " +
-              std::to_string(sim.settle_report().steps) + ", t = " + std::to_string(sim.settle_report().duration) +
+              " in the settle phase before release, at settle step " + std::to_string(sim.settle_report().steps) +
+              ", t = " + std::to_string(sim.settle_report().duration) +
               " s (the wall treatment cannot hold this fluid at rest; docs/core.md \"Fair start\")";
   }
   const auto start = std::chrono::steady_clock::now();
@@ -479,7 +549,10 @@ int run_case(const RunOptions& opt) {
           write_checkpoint(false);
         }
       }
-      if (!opt.quiet && elapsed() - last_progress > 1.0) { last_progress = elapsed(); progress(sim, last_progress, T.end); }
+      if (!opt.quiet && elapsed() - last_progress > 1.0) {
+        last_progress = elapsed();
+        progress(sim, last_progress, T.end);
+      }
     }
     if (status == "ok" && sim.time() < T.end * (1.0 - 1e-12)) {
       status = "failed";
@@ -490,7 +563,10 @@ int run_case(const RunOptions& opt) {
     message = std::string("error during the run: ") + e.what();
   }
   const double wall_seconds = elapsed();
-  if (!opt.quiet) { progress(sim, wall_seconds, T.end); std::fprintf(stderr, "\n"); }
+  if (!opt.quiet) {
+    progress(sim, wall_seconds, T.end);
+    std::fprintf(stderr, "\n");
+  }
   if (status != "ok") {
     record();  // the state at the stop, for the post-mortem
     if (vtk && std::isfinite(sim.ledger().kinetic)) vtk->write_frame(sim.time(), sim.fluid(), sim.wall());
@@ -501,9 +577,11 @@ int run_case(const RunOptions& opt) {
   for (std::size_t k = 0; k < scenario.probes.size(); ++k) {
     std::ostringstream csv;
     csv << "# probe " << scenario.probes[k].name << ": face average sampled at "
-        << (scenario.probes[k].sample_rate_hz > 0 ? std::to_string(scenario.probes[k].sample_rate_hz) + " Hz (box-car mean over each window)"
-                                                  : std::string("every time step"))
-        << "\nt,p\n" << std::setprecision(12);
+        << (scenario.probes[k].sample_rate_hz > 0
+                ? std::to_string(scenario.probes[k].sample_rate_hz) + " Hz (box-car mean over each window)"
+                : std::string("every time step"))
+        << "\nt,p\n"
+        << std::setprecision(12);
     for (const auto& smp : run.sensors[k].samples()) csv << smp.t << ',' << smp.value << '\n';
     write_file_atomically(out / ("probe_" + scenario.probes[k].name + ".csv"), csv.str());
   }
@@ -517,53 +595,70 @@ int run_case(const RunOptions& opt) {
   const double g = scenario.physics.gravity_magnitude();
   const double p_scale = mass0 * std::sqrt(std::max(g, 1e-300) * scenario.physics.max_fall_height);
   double px_max = 0, res_max = 0;
-  for (const auto& r : rows) { px_max = std::max(px_max, std::abs(r.px)); if (std::isfinite(r.residual)) res_max = std::max(res_max, std::abs(r.residual)); }
+  for (const auto& r : rows) {
+    px_max = std::max(px_max, std::abs(r.px));
+    if (std::isfinite(r.residual)) res_max = std::max(res_max, std::abs(r.residual));
+  }
   const std::int64_t steps = sim.steps() - steps0;
   const auto& prof = sim.profile();
-  json summary = {
-      {"boundary", plugin->info().name},
-      {"boundary_version", plugin->info().version},
-      {"scenario", scenario.name},
-      {"status", status},
-      {"message", message},
-      {"fluid_particles", sim.fluid().size()},
-      {"wall_particles", sim.wall().size()},
-      {"steps", sim.steps()},
-      {"sim_time", sim.time()},
-      {"end_time", T.end},
-      {"wall_seconds", wall_seconds},
-      {"particle_steps_per_second", wall_seconds > 0 ? static_cast<double>(sim.fluid().size()) * steps / wall_seconds : 0.0},
-      {"threads", threads},
-      {"peak_memory_mb", peak_memory_mb()},
-      {"dx", scenario.physics.dx},
-      {"penetration", {{"escaped_total", sim.penetration().escaped_total}, {"outside_max", sim.penetration().outside_max},
-                       {"outside_final", sim.penetration().outside_now}, {"crossings", sim.penetration().crossings},
-                       {"crossed_particles", sim.penetration().crossed_particles},
-                       {"max_depth_over_dx", sim.penetration().max_depth / scenario.physics.dx}}},
-      {"mass", {{"initial", mass0}, {"final", sim.total_mass()}, {"removed_particles", 0}}},
-      {"energy", {{"E0", L.e0}, {"kinetic", L.kinetic}, {"potential", L.potential}, {"internal", L.internal},
-                  {"dissipated", L.dissipated}, {"wall_work", L.wall_work()}, {"wall_work_force", L.wall_work_force},
-                  {"wall_work_constraint", L.wall_work_constraint}, {"residual", L.residual()}}},
-      {"drift", {{"mass_rel", finite_or_null((sim.total_mass() - mass0) / mass0)},
-                 {"energy_mech_rel", finite_or_null((L.mechanical() - L.e0) / e0)},
-                 {"energy_residual_rel", finite_or_null(L.residual() / e0)},
-                 {"energy_residual_max_rel", finite_or_null(res_max / e0)},
-                 {"wall_work_force_rel", finite_or_null(L.wall_work_force / e0)},
-                 {"wall_work_constraint_rel", finite_or_null(L.wall_work_constraint / e0)},
-                 {"momentum_x_rel", finite_or_null(px / p_scale)},
-                 {"momentum_y_rel", finite_or_null(py / p_scale)},
-                 {"momentum_x_abs_max_rel", finite_or_null(px_max / p_scale)},
-                 {"momentum_scale", p_scale}}},
-      {"symmetric", scenario.symmetric},
-      {"fair_start", fair_start(sim, rows, e0, settle_seconds)},
-      {"validation", validation(scenario, rows, run.sensors)},
-      {"boundary_summary", treatment->run_summary()},
-      {"profile_seconds", {{"neighbours", prof.neighbours}, {"rates", prof.rates}, {"boundary", prof.boundary},
-                           {"integrate", prof.integrate}, {"diagnostics", prof.diagnostics}}},
-      {"frames", vtk ? vtk->frames() : 0}};
+  json summary = {{"boundary", plugin->info().name},
+                  {"boundary_version", plugin->info().version},
+                  {"scenario", scenario.name},
+                  {"status", status},
+                  {"message", message},
+                  {"fluid_particles", sim.fluid().size()},
+                  {"wall_particles", sim.wall().size()},
+                  {"steps", sim.steps()},
+                  {"sim_time", sim.time()},
+                  {"end_time", T.end},
+                  {"wall_seconds", wall_seconds},
+                  {"particle_steps_per_second", wall_seconds > 0 ? static_cast<double>(sim.fluid().size()) * steps / wall_seconds : 0.0},
+                  {"threads", threads},
+                  {"peak_memory_mb", peak_memory_mb()},
+                  {"dx", scenario.physics.dx},
+                  {"penetration",
+                   {{"escaped_total", sim.penetration().escaped_total},
+                    {"outside_max", sim.penetration().outside_max},
+                    {"outside_final", sim.penetration().outside_now},
+                    {"crossings", sim.penetration().crossings},
+                    {"crossed_particles", sim.penetration().crossed_particles},
+                    {"max_depth_over_dx", sim.penetration().max_depth / scenario.physics.dx}}},
+                  {"mass", {{"initial", mass0}, {"final", sim.total_mass()}, {"removed_particles", 0}}},
+                  {"energy",
+                   {{"E0", L.e0},
+                    {"kinetic", L.kinetic},
+                    {"potential", L.potential},
+                    {"internal", L.internal},
+                    {"dissipated", L.dissipated},
+                    {"wall_work", L.wall_work()},
+                    {"wall_work_force", L.wall_work_force},
+                    {"wall_work_constraint", L.wall_work_constraint},
+                    {"residual", L.residual()}}},
+                  {"drift",
+                   {{"mass_rel", finite_or_null((sim.total_mass() - mass0) / mass0)},
+                    {"energy_mech_rel", finite_or_null((L.mechanical() - L.e0) / e0)},
+                    {"energy_residual_rel", finite_or_null(L.residual() / e0)},
+                    {"energy_residual_max_rel", finite_or_null(res_max / e0)},
+                    {"wall_work_force_rel", finite_or_null(L.wall_work_force / e0)},
+                    {"wall_work_constraint_rel", finite_or_null(L.wall_work_constraint / e0)},
+                    {"momentum_x_rel", finite_or_null(px / p_scale)},
+                    {"momentum_y_rel", finite_or_null(py / p_scale)},
+                    {"momentum_x_abs_max_rel", finite_or_null(px_max / p_scale)},
+                    {"momentum_scale", p_scale}}},
+                  {"symmetric", scenario.symmetric},
+                  {"fair_start", fair_start(sim, rows, e0, settle_seconds)},
+                  {"validation", validation(scenario, rows, run.sensors)},
+                  {"boundary_summary", treatment->run_summary()},
+                  {"profile_seconds",
+                   {{"neighbours", prof.neighbours},
+                    {"rates", prof.rates},
+                    {"boundary", prof.boundary},
+                    {"integrate", prof.integrate},
+                    {"diagnostics", prof.diagnostics}}},
+                  {"frames", vtk ? vtk->frames() : 0}};
   if (status == "diverged" && !sim.divergence().reason.empty())
-    summary["divergence"] = {{"reason", sim.divergence().reason}, {"step", sim.steps()}, {"time", sim.time()},
-                             {"particle_ids", sim.divergence().particle_ids}};
+    summary["divergence"] = {
+        {"reason", sim.divergence().reason}, {"step", sim.steps()}, {"time", sim.time()}, {"particle_ids", sim.divergence().particle_ids}};
   write_file_atomically(out / "summary.json", summary.dump(2));
   manifest["status"] = status;
   manifest["message"] = message;
@@ -572,9 +667,8 @@ int run_case(const RunOptions& opt) {
   write_file_atomically(out / "run.json", manifest.dump(2));
   if (!opt.quiet)
     std::fprintf(stderr, "  %s: %lld steps, %.1f s wall, %.3g particle-steps/s, escaped %lld, energy residual %.3g %% of E0\n",
-                 status.c_str(), static_cast<long long>(sim.steps()), wall_seconds,
-                 summary["particle_steps_per_second"].get<double>(), static_cast<long long>(sim.penetration().escaped_total),
-                 100.0 * L.residual() / e0);
+                 status.c_str(), static_cast<long long>(sim.steps()), wall_seconds, summary["particle_steps_per_second"].get<double>(),
+                 static_cast<long long>(sim.penetration().escaped_total), 100.0 * L.residual() / e0);
   return manifest["exit_code"].get<int>();
 }
 

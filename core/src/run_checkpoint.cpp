@@ -37,7 +37,9 @@ std::int64_t step_of(const fs::path& file, bool* kept = nullptr) {
 void write_durably(const fs::path& path, const std::vector<std::uint8_t>& bytes) {
   const fs::path tmp = path.string() + ".tmp";
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw InputError(tmp.string(), std::string("cannot write a checkpoint: ") + std::strerror(errno), "check that the output folder is writable");
+  if (fd < 0)
+    throw InputError(tmp.string(), std::string("cannot write a checkpoint: ") + std::strerror(errno),
+                     "check that the output folder is writable");
   std::size_t done = 0;
   while (done < bytes.size()) {
     const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
@@ -46,7 +48,8 @@ void write_durably(const fs::path& path, const std::vector<std::uint8_t>& bytes)
       const int err = errno;
       ::close(fd);
       fs::remove(tmp);
-      throw InputError(tmp.string(), std::string("cannot write a checkpoint: ") + std::strerror(err), "free disk space or choose another --out");
+      throw InputError(tmp.string(), std::string("cannot write a checkpoint: ") + std::strerror(err),
+                       "free disk space or choose another --out");
     }
     done += static_cast<std::size_t>(n);
   }
@@ -80,8 +83,10 @@ json parse(const fs::path& file) {
                      "pass a checkpoint written by `wallbench run` (time.checkpoint_every), or its run folder");
   }
   if (!j.is_object() || j.value("format", "") != kRunCheckpointFormat)
-    throw InputError(file.string(), "is not a wallbench run checkpoint (format " + (j.is_object() ? j.value("format", std::string("?")) : std::string("?")) + ")",
-                     "pass a checkpoint written by `wallbench run`, or its run folder");
+    throw InputError(
+        file.string(),
+        "is not a wallbench run checkpoint (format " + (j.is_object() ? j.value("format", std::string("?")) : std::string("?")) + ")",
+        "pass a checkpoint written by `wallbench run`, or its run folder");
   return j;
 }
 
@@ -109,7 +114,10 @@ fs::path CheckpointFolder::write(std::int64_t step, const json& state, bool keep
 
 json read_run_checkpoint(const fs::path& path, fs::path& file) {
   std::error_code ec;
-  if (fs::is_regular_file(path, ec)) { file = path; return parse(path); }
+  if (fs::is_regular_file(path, ec)) {
+    file = path;
+    return parse(path);
+  }
   if (!fs::is_directory(path, ec))
     throw InputError(path.string(), "does not exist", "pass a checkpoint file or the output folder of the run to resume");
   const fs::path folder = fs::is_directory(path / "checkpoints") ? path / "checkpoints" : path;

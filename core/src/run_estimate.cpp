@@ -51,12 +51,17 @@ RunEstimate estimate_run(const Scenario& s) {
 // control group may hold (a batch system's memory limit, cgroup v2).
 double available_memory_mb() {
   double mb = -1.0;
-  auto take = [&mb](double v) { if (v > 0 && (mb < 0 || v < mb)) mb = v; };
+  auto take = [&mb](double v) {
+    if (v > 0 && (mb < 0 || v < mb)) mb = v;
+  };
   std::ifstream meminfo("/proc/meminfo");
   std::string key, unit;
   double kb = 0;
   while (meminfo >> key >> kb >> unit)
-    if (key == "MemAvailable:") { take(kb / 1024.0); break; }
+    if (key == "MemAvailable:") {
+      take(kb / 1024.0);
+      break;
+    }
   rlimit limit{};
   if (getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY) take(static_cast<double>(limit.rlim_cur) / 1048576.0);
   std::ifstream cgroup("/sys/fs/cgroup/memory.max");
@@ -69,13 +74,14 @@ void check_run_budget(const RunEstimate& e, double max_particle_steps, const std
   const std::string size = human(e.fluid_particles) + " fluid and about " + human(e.wall_particles) + " wall particles";
   const double available = available_memory_mb();
   if (available > 0 && e.memory_mb > available)
-    throw InputError(where, "needs about " + human(e.memory_mb) + " MB (" + size + "), but this machine has " +
-                                human(available) + " MB available",
+    throw InputError(where,
+                     "needs about " + human(e.memory_mb) + " MB (" + size + "), but this machine has " + human(available) + " MB available",
                      "coarsen resolution.dx (memory goes as 1/dx²) or run it on a machine with more memory");
   if (max_particle_steps > 0 && e.particle_steps > max_particle_steps)
-    throw InputError(where, "would take about " + human(e.particle_steps) + " particle-steps (" + human(e.fluid_particles) +
-                                " fluid particles × " + human(e.steps) + " steps of " + human(e.time_step) +
-                                " s), above the budget --max-particle-steps " + human(max_particle_steps),
+    throw InputError(where,
+                     "would take about " + human(e.particle_steps) + " particle-steps (" + human(e.fluid_particles) +
+                         " fluid particles × " + human(e.steps) + " steps of " + human(e.time_step) +
+                         " s), above the budget --max-particle-steps " + human(max_particle_steps),
                      "coarsen resolution.dx (work goes as 1/dx³), shorten time.end, or raise --max-particle-steps");
 }
 

@@ -18,11 +18,29 @@ using nlohmann::json;
 namespace {
 constexpr int kRowDoubles = 23;
 void row_doubles(const SeriesRow& r, double* d) {
-  const double v[kRowDoubles] = {r.t, r.dt, r.kinetic, r.potential, r.internal, r.dissipated, r.wall_work, r.wall_work_force,
-                                 r.wall_work_constraint, r.residual, r.mass, r.px, r.py, r.angular, r.max_depth_over_dx,
-                                 r.fluid_top, r.front_x, r.residual_height, r.max_speed,
-                                 static_cast<double>(r.step), static_cast<double>(r.outside_now),
-                                 static_cast<double>(r.escaped_total), static_cast<double>(r.crossings)};
+  const double v[kRowDoubles] = {r.t,
+                                 r.dt,
+                                 r.kinetic,
+                                 r.potential,
+                                 r.internal,
+                                 r.dissipated,
+                                 r.wall_work,
+                                 r.wall_work_force,
+                                 r.wall_work_constraint,
+                                 r.residual,
+                                 r.mass,
+                                 r.px,
+                                 r.py,
+                                 r.angular,
+                                 r.max_depth_over_dx,
+                                 r.fluid_top,
+                                 r.front_x,
+                                 r.residual_height,
+                                 r.max_speed,
+                                 static_cast<double>(r.step),
+                                 static_cast<double>(r.outside_now),
+                                 static_cast<double>(r.escaped_total),
+                                 static_cast<double>(r.crossings)};
   std::copy(v, v + kRowDoubles, d);
 }
 json hydrostatic_to_json(const field_validation::HydrostaticFieldSample& h) {
@@ -32,10 +50,20 @@ json hydrostatic_to_json(const field_validation::HydrostaticFieldSample& h) {
 }
 field_validation::HydrostaticFieldSample hydrostatic_from_json(const json& j) {
   field_validation::HydrostaticFieldSample h;
-  h.free_surface_height = j.at(0); h.interior_intercept = j.at(1); h.interior_slope = j.at(2); h.interior_samples = j.at(3);
-  h.expected_intercept = j.at(4); h.expected_slope = j.at(5); h.intercept_rel_error = j.at(6); h.slope_rel_error = j.at(7);
-  h.wall_load_rel_error = j.at(8); h.near_wall_row_pressure = j.at(9); h.near_wall_row_expected = j.at(10);
-  h.near_wall_row_anomaly = j.at(11); h.near_wall_row_particles = j.at(12); h.top_layer_particles = j.at(13);
+  h.free_surface_height = j.at(0);
+  h.interior_intercept = j.at(1);
+  h.interior_slope = j.at(2);
+  h.interior_samples = j.at(3);
+  h.expected_intercept = j.at(4);
+  h.expected_slope = j.at(5);
+  h.intercept_rel_error = j.at(6);
+  h.slope_rel_error = j.at(7);
+  h.wall_load_rel_error = j.at(8);
+  h.near_wall_row_pressure = j.at(9);
+  h.near_wall_row_expected = j.at(10);
+  h.near_wall_row_anomaly = j.at(11);
+  h.near_wall_row_particles = j.at(12);
+  h.top_layer_particles = j.at(13);
   return h;
 }
 }  // namespace
@@ -43,20 +71,40 @@ field_validation::HydrostaticFieldSample hydrostatic_from_json(const json& j) {
 json to_checkpoint(const SeriesRow& r) {
   double d[kRowDoubles];
   row_doubles(r, d);
-  return {{"figures", std::vector<double>(d, d + kRowDoubles)}, {"crossed_particles", r.crossed_particles},
-          {"probes", r.probes}, {"hydrostatic_sampled", r.hydrostatic_sampled}, {"hydrostatic", hydrostatic_to_json(r.hydrostatic)}};
+  return {{"figures", std::vector<double>(d, d + kRowDoubles)},
+          {"crossed_particles", r.crossed_particles},
+          {"probes", r.probes},
+          {"hydrostatic_sampled", r.hydrostatic_sampled},
+          {"hydrostatic", hydrostatic_to_json(r.hydrostatic)}};
 }
 
 SeriesRow series_row_from_checkpoint(const json& j) {
   const auto d = j.at("figures").get<std::vector<double>>();
   if (d.size() != kRowDoubles) throw std::runtime_error("checkpoint series row has " + std::to_string(d.size()) + " figures");
   SeriesRow r{};
-  r.t = d[0]; r.dt = d[1]; r.kinetic = d[2]; r.potential = d[3]; r.internal = d[4]; r.dissipated = d[5]; r.wall_work = d[6];
-  r.wall_work_force = d[7]; r.wall_work_constraint = d[8]; r.residual = d[9]; r.mass = d[10]; r.px = d[11]; r.py = d[12];
-  r.angular = d[13]; r.max_depth_over_dx = d[14]; r.fluid_top = d[15]; r.front_x = d[16]; r.residual_height = d[17];
+  r.t = d[0];
+  r.dt = d[1];
+  r.kinetic = d[2];
+  r.potential = d[3];
+  r.internal = d[4];
+  r.dissipated = d[5];
+  r.wall_work = d[6];
+  r.wall_work_force = d[7];
+  r.wall_work_constraint = d[8];
+  r.residual = d[9];
+  r.mass = d[10];
+  r.px = d[11];
+  r.py = d[12];
+  r.angular = d[13];
+  r.max_depth_over_dx = d[14];
+  r.fluid_top = d[15];
+  r.front_x = d[16];
+  r.residual_height = d[17];
   r.max_speed = d[18];
-  r.step = static_cast<std::int64_t>(d[19]); r.outside_now = static_cast<std::int64_t>(d[20]);
-  r.escaped_total = static_cast<std::int64_t>(d[21]); r.crossings = static_cast<std::int64_t>(d[22]);
+  r.step = static_cast<std::int64_t>(d[19]);
+  r.outside_now = static_cast<std::int64_t>(d[20]);
+  r.escaped_total = static_cast<std::int64_t>(d[21]);
+  r.crossings = static_cast<std::int64_t>(d[22]);
   r.crossed_particles = j.at("crossed_particles");
   r.probes = j.at("probes").get<std::vector<double>>();
   r.hydrostatic_sampled = j.at("hydrostatic_sampled");
@@ -94,8 +142,9 @@ SeriesWriter::SeriesWriter(const fs::path& file, const std::vector<ProbeSpec>& p
   std::error_code ec;
   const auto size = fs::file_size(file, ec);
   if (ec || size < bytes || bytes < header(probes, hydrostatic).size())
-    throw InputError(file.string(), "is " + (ec ? std::string("missing") : std::to_string(size) + " bytes long") +
-                                        ", but the checkpoint was written when it held " + std::to_string(bytes) + " bytes",
+    throw InputError(file.string(),
+                     "is " + (ec ? std::string("missing") : std::to_string(size) + " bytes long") +
+                         ", but the checkpoint was written when it held " + std::to_string(bytes) + " bytes",
                      "resume in the run's own output folder (the one holding the checkpoints), unchanged");
   fd_ = ::open(file.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
   if (fd_ < 0 || ::ftruncate(fd_, static_cast<off_t>(bytes)) != 0) cannot_write(file, "cannot reopen series.csv");
@@ -123,17 +172,15 @@ void SeriesWriter::append(const std::string& text) {
 void SeriesWriter::write(const SeriesRow& r) {
   std::ostringstream out;
   out << std::setprecision(12);
-  out << r.t << ',' << r.step << ',' << r.dt << ',' << r.kinetic << ',' << r.potential << ',' << r.internal << ','
-      << r.dissipated << ',' << r.wall_work << ',' << r.residual << ',' << r.mass << ',' << r.px << ',' << r.py << ','
-      << r.angular << ',' << r.outside_now << ',' << r.escaped_total << ',' << r.front_x << ',' << r.residual_height << ','
-      << r.wall_work_force << ',' << r.wall_work_constraint << ',' << r.crossings << ',' << r.crossed_particles << ','
-      << r.max_depth_over_dx << ',' << r.fluid_top;
+  out << r.t << ',' << r.step << ',' << r.dt << ',' << r.kinetic << ',' << r.potential << ',' << r.internal << ',' << r.dissipated << ','
+      << r.wall_work << ',' << r.residual << ',' << r.mass << ',' << r.px << ',' << r.py << ',' << r.angular << ',' << r.outside_now << ','
+      << r.escaped_total << ',' << r.front_x << ',' << r.residual_height << ',' << r.wall_work_force << ',' << r.wall_work_constraint << ','
+      << r.crossings << ',' << r.crossed_particles << ',' << r.max_depth_over_dx << ',' << r.fluid_top;
   for (double p : r.probes) out << ',' << p;
   if (hydrostatic_) {
     const auto& h = r.hydrostatic;
-    out << ',' << h.free_surface_height << ',' << h.interior_intercept << ',' << h.interior_slope << ','
-        << h.intercept_rel_error << ',' << h.slope_rel_error << ',' << h.wall_load_rel_error << ','
-        << h.near_wall_row_pressure << ',' << h.near_wall_row_anomaly;
+    out << ',' << h.free_surface_height << ',' << h.interior_intercept << ',' << h.interior_slope << ',' << h.intercept_rel_error << ','
+        << h.slope_rel_error << ',' << h.wall_load_rel_error << ',' << h.near_wall_row_pressure << ',' << h.near_wall_row_anomaly;
   }
   out << '\n';
   append(out.str());

@@ -15,8 +15,7 @@
 namespace wallbench {
 
 struct SeriesRow {
-  double t, dt, kinetic, potential, internal, dissipated, wall_work, wall_work_force, wall_work_constraint, residual, mass,
-      px, py, angular;
+  double t, dt, kinetic, potential, internal, dissipated, wall_work, wall_work_force, wall_work_constraint, residual, mass, px, py, angular;
   std::int64_t step, outside_now, escaped_total, crossings, crossed_particles;
   double max_depth_over_dx, fluid_top, front_x, residual_height;
   std::vector<double> probes;
@@ -36,8 +35,7 @@ class SeriesWriter {
   // A new file with its header.
   SeriesWriter(const std::filesystem::path& file, const std::vector<ProbeSpec>& probes, bool hydrostatic);
   // A resumed run: the file cut back to `bytes` (its length at the checkpoint), rows appended after.
-  SeriesWriter(const std::filesystem::path& file, const std::vector<ProbeSpec>& probes, bool hydrostatic,
-               std::uint64_t bytes);
+  SeriesWriter(const std::filesystem::path& file, const std::vector<ProbeSpec>& probes, bool hydrostatic, std::uint64_t bytes);
   ~SeriesWriter();
   SeriesWriter(const SeriesWriter&) = delete;
   SeriesWriter& operator=(const SeriesWriter&) = delete;

@@ -19,8 +19,7 @@ void apply_overrides(json& doc, const std::vector<std::string>& overrides, const
   for (const auto& item : overrides) {
     const auto eq = item.find('=');
     const std::string where = "--set " + item;
-    if (eq == std::string::npos || eq == 0)
-      throw InputError(where, "is not of the form key.path=value", "write e.g. --set time.end=0.5");
+    if (eq == std::string::npos || eq == 0) throw InputError(where, "is not of the form key.path=value", "write e.g. --set time.end=0.5");
     const std::string key = item.substr(0, eq), text = item.substr(eq + 1);
     json value;
     try {
@@ -39,10 +38,14 @@ void apply_overrides(json& doc, const std::vector<std::string>& overrides, const
       if (part.empty()) throw InputError(where, "has an empty key segment", "write keys like time.end");
       if (node->is_array()) {
         std::size_t index = 0;
-        try { index = std::stoul(part); } catch (...) {
-          throw InputError(where, "'" + part + "' indexes an array in " + file + " but is not a number", "use a 0-based index, e.g. fluid.0.max");
+        try {
+          index = std::stoul(part);
+        } catch (...) {
+          throw InputError(where, "'" + part + "' indexes an array in " + file + " but is not a number",
+                           "use a 0-based index, e.g. fluid.0.max");
         }
-        if (index >= node->size()) throw InputError(where, "index " + part + " is past the end of the array", "use an index below " + std::to_string(node->size()));
+        if (index >= node->size())
+          throw InputError(where, "index " + part + " is past the end of the array", "use an index below " + std::to_string(node->size()));
         node = &(*node)[index];
       } else {
         if (!node->is_object() && !node->is_null())
@@ -69,13 +72,17 @@ Reference read_reference(const fs::path& file, const std::string& where) {
       if (ref.source.empty()) ref.source = line.substr(line.find_first_not_of("# "));
       continue;
     }
-    if (!header_seen) { header_seen = true; continue; }  // column names
+    if (!header_seen) {
+      header_seen = true;
+      continue;
+    }  // column names
     std::stringstream ss(line);
     double a, b;
     char comma;
     if (ss >> a >> comma >> b) ref.points.emplace_back(a, b);
   }
-  if (ref.points.empty()) throw InputError(where, "reference data " + file.string() + " has no data rows", "give a CSV: comment lines, a header, x,y rows");
+  if (ref.points.empty())
+    throw InputError(where, "reference data " + file.string() + " has no data rows", "give a CSV: comment lines, a header, x,y rows");
   return ref;
 }
 
@@ -102,8 +109,8 @@ void check_in(const std::string& where, double v, double lo, double hi, const st
               bool open_lo = false) {
   if ((open_lo ? v > lo : v >= lo) && v <= hi) return;
   throw InputError(where,
-                   "must lie in " + std::string(open_lo ? "(" : "[") + num(lo) + ", " + num(hi) + "]" +
-                       (unit.empty() ? "" : " " + unit) + ", got " + num(v),
+                   "must lie in " + std::string(open_lo ? "(" : "[") + num(lo) + ", " + num(hi) + "]" + (unit.empty() ? "" : " " + unit) +
+                       ", got " + num(v),
                    fix);
 }
 
@@ -139,8 +146,14 @@ bool blocks_overlap(const FluidBlock& a, const FluidBlock& b, double tolerance) 
       const geometry::Point2 n{-d.y, d.x};
       const double len = n.norm();
       double alo = INFINITY, ahi = -INFINITY, blo = INFINITY, bhi = -INFINITY;
-      for (const auto& p : ca) { alo = std::min(alo, n.dot(p) / len); ahi = std::max(ahi, n.dot(p) / len); }
-      for (const auto& p : cb) { blo = std::min(blo, n.dot(p) / len); bhi = std::max(bhi, n.dot(p) / len); }
+      for (const auto& p : ca) {
+        alo = std::min(alo, n.dot(p) / len);
+        ahi = std::max(ahi, n.dot(p) / len);
+      }
+      for (const auto& p : cb) {
+        blo = std::min(blo, n.dot(p) / len);
+        bhi = std::max(bhi, n.dot(p) / len);
+      }
       if (ahi <= blo + tolerance || bhi <= alo + tolerance) return false;
     }
   return true;
@@ -149,8 +162,7 @@ bool blocks_overlap(const FluidBlock& a, const FluidBlock& b, double tolerance) 
 // A scenario name becomes a folder (results/<name>/<boundary>) and a table column.
 void check_name(const std::string& name, const std::string& where) {
   const bool control = std::any_of(name.begin(), name.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20; });
-  if (name.empty() || name == "." || name == ".." || name.find_first_of("/\\") != std::string::npos || control ||
-      name.size() > 200)
+  if (name.empty() || name == "." || name == ".." || name.find_first_of("/\\") != std::string::npos || control || name.size() > 200)
     throw InputError(where, "must be a plain folder name (no '/', '\\', control characters, '.' or '..'; at most 200 bytes)",
                      "use letters, digits, '_' and '-', e.g. \"dam_break\"");
 }
@@ -162,8 +174,10 @@ Kernel::Type kernel_type(const std::string& name) {
 void read_fluid(Scenario& s, JsonReader& top, const std::string& where) {
   const json& blocks = top.raw("fluid");
   if (blocks.is_null() || (blocks.is_array() && blocks.empty()))
-    throw InputError(where + "/fluid", "no fluid: the scenario needs at least one fluid block", "add \"fluid\": [{\"min\": [x0, y0], \"max\": [x1, y1]}]");
-  if (!blocks.is_array()) throw InputError(where + "/fluid", "must be an array of blocks", "write \"fluid\": [{\"min\": [..], \"max\": [..]}]");
+    throw InputError(where + "/fluid", "no fluid: the scenario needs at least one fluid block",
+                     "add \"fluid\": [{\"min\": [x0, y0], \"max\": [x1, y1]}]");
+  if (!blocks.is_array())
+    throw InputError(where + "/fluid", "must be an array of blocks", "write \"fluid\": [{\"min\": [..], \"max\": [..]}]");
   json resolved = json::array();
   for (std::size_t i = 0; i < blocks.size(); ++i) {
     JsonReader b(blocks[i], where + "/fluid/" + std::to_string(i));
@@ -171,8 +185,10 @@ void read_fluid(Scenario& s, JsonReader& top, const std::string& where) {
     const std::string corner_fix = "give the corner [x, y] in metres, inside the container";
     const auto lo = numbers_in(b, "min", 2, {}, -kMaxCoordinate, kMaxCoordinate, "m", corner_fix);
     const auto hi = numbers_in(b, "max", 2, {}, -kMaxCoordinate, kMaxCoordinate, "m", corner_fix);
-    if (lo.empty() || hi.empty()) throw InputError(b.where(), "needs \"min\" and \"max\" corners", "write {\"min\": [x0, y0], \"max\": [x1, y1]} in metres");
-    if (!(hi[0] > lo[0] && hi[1] > lo[1])) throw InputError(b.path("max"), "must be above and to the right of min", "swap or fix the corners");
+    if (lo.empty() || hi.empty())
+      throw InputError(b.where(), "needs \"min\" and \"max\" corners", "write {\"min\": [x0, y0], \"max\": [x1, y1]} in metres");
+    if (!(hi[0] > lo[0] && hi[1] > lo[1]))
+      throw InputError(b.path("max"), "must be above and to the right of min", "swap or fix the corners");
     // The sound speed's upper bound: a faster block is refused against the actual c0 later.
     const auto vel = numbers_in(b, "velocity", 2, {0.0, 0.0}, -1e5, 1e5, "m/s", "give the block's initial velocity [vx, vy] in m/s");
     const double omega = b.in_range("angular_velocity", 0.0, -1e6, 1e6, "rad/s", "give the block's initial spin in rad/s (default 0)");
@@ -205,8 +221,8 @@ void read_fluid(Scenario& s, JsonReader& top, const std::string& where) {
   const double wall = s.container->perimeter() / dx;
   if (!(wall <= kMaxWallSamples))
     throw InputError(top.path("resolution") + "/dx",
-                     "gives " + num(std::round(wall)) + " wall particles per layer along the container's " +
-                         num(s.container->perimeter()) + " m perimeter, more than " + num(kMaxWallSamples),
+                     "gives " + num(std::round(wall)) + " wall particles per layer along the container's " + num(s.container->perimeter()) +
+                         " m perimeter, more than " + num(kMaxWallSamples),
                      "use a larger dx or a smaller container");
 }
 
@@ -272,7 +288,8 @@ void read_validation(Scenario& s, JsonReader& top, const std::string& where, con
 void read_probes(Scenario& s, JsonReader& top, const std::string& where, const fs::path& base) {
   const json& probes = top.raw("probes");
   if (probes.is_null()) return;
-  if (!probes.is_array()) throw InputError(where + "/probes", "must be an array", "write \"probes\": [{\"name\": \"P1\", \"point\": [x, y], \"radius\": r}]");
+  if (!probes.is_array())
+    throw InputError(where + "/probes", "must be an array", "write \"probes\": [{\"name\": \"P1\", \"point\": [x, y], \"radius\": r}]");
   json resolved = json::array();
   for (std::size_t i = 0; i < probes.size(); ++i) {
     const std::string pw = where + "/probes/" + std::to_string(i);
@@ -288,14 +305,16 @@ void read_probes(Scenario& s, JsonReader& top, const std::string& where, const f
              "give the length of the sensitive face in metres (0 = a point sensor)");
     // Above 1 GHz the box-car window is shorter than any time step: it records every step anyway.
     check_in(pw + "/sample_rate_hz", spec.sample_rate_hz, 0.0, 1e9, "Hz", "give the sensor's sampling rate in Hz (0 = every step)");
-    check_in(pw + "/reference/H", spec.reference.H, 0.0, kMaxLength, "m", "give the height H of p/(ρgH), or 0 for the scenario's fall height");
+    check_in(pw + "/reference/H", spec.reference.H, 0.0, kMaxLength, "m",
+             "give the height H of p/(ρgH), or 0 for the scenario's fall height");
     for (int k = 0; k < 2; ++k)  // absent, the window is (−∞, ∞): every reference point
       if (std::isfinite(spec.reference.window_T[k]))
         check_in(pw + "/reference/window_T/" + std::to_string(k), spec.reference.window_T[k], -1e3, 1e3, "",
                  "give the impact window in t√(g/H), e.g. [2.0, 7.0]");
     const double outside = s.container->signed_distance(spec.point);
     if (-outside > spec.radius)
-      throw InputError(pw + "/point", "lies " + num(-outside) + " m outside the container, farther than its radius " + num(spec.radius) + " m",
+      throw InputError(pw + "/point",
+                       "lies " + num(-outside) + " m outside the container, farther than its radius " + num(spec.radius) + " m",
                        "put the point on the wall (the closest wall point is at [" + num(s.container->closest(spec.point).point.x) + ", " +
                            num(s.container->closest(spec.point).point.y) + "])");
     load_sensor_reference(spec, base, pw);
@@ -373,9 +392,13 @@ void read_settle(Scenario& s, JsonReader& top) {
   const json& mode = st.raw("enabled");
   bool at_rest = s.physics.gravity_magnitude() > 0;
   for (const auto& b : s.fluid) at_rest = at_rest && b.velocity.norm() == 0.0 && b.angular_velocity == 0.0;
-  if (mode.is_null() || (mode.is_string() && mode.get<std::string>() == "auto")) s.settle.enabled = at_rest;
-  else if (mode.is_boolean()) s.settle.enabled = mode.get<bool>();
-  else throw InputError(st.path("enabled"), "must be true, false or \"auto\"", "omit it for auto (on when the fluid starts at rest under gravity)");
+  if (mode.is_null() || (mode.is_string() && mode.get<std::string>() == "auto"))
+    s.settle.enabled = at_rest;
+  else if (mode.is_boolean())
+    s.settle.enabled = mode.get<bool>();
+  else
+    throw InputError(st.path("enabled"), "must be true, false or \"auto\"",
+                     "omit it for auto (on when the fluid starts at rest under gravity)");
   const double H = s.physics.max_fall_height, c0 = s.physics.eos.c0;
   // Three times the critical damping time of the column's lowest acoustic mode (ω = π c0/(2H),
   // τ_c = 1/(2ω) = H/(π c0)): damping ratio 1/3 for that mode, so the slower settling of a
@@ -466,8 +489,10 @@ class SyntaxCheck final : public nlohmann::json_sax<json> {
     std::string printable;
     for (unsigned char c : what) {
       static const char* hex = "0123456789ABCDEF";
-      if (c >= 0x80 || c < 0x20) printable += std::string("\\x") + hex[c >> 4] + hex[c & 15];
-      else printable += static_cast<char>(c);
+      if (c >= 0x80 || c < 0x20)
+        printable += std::string("\\x") + hex[c >> 4] + hex[c & 15];
+      else
+        printable += static_cast<char>(c);
     }
     what = printable;
     throw InputError(file_, "is not valid JSON" + (stack_.empty() ? std::string() : " (after " + path() + ")") + ": " + what,
@@ -486,7 +511,10 @@ class SyntaxCheck final : public nlohmann::json_sax<json> {
   std::string path() const {
     std::string p;
     for (const auto& f : stack_) {
-      if (!f.object) { p += "/" + std::to_string(f.count); continue; }
+      if (!f.object) {
+        p += "/" + std::to_string(f.count);
+        continue;
+      }
       if (f.keys.empty()) continue;
       p += "/";
       for (char c : f.key) p += c == '~' ? "~0" : c == '/' ? "~1" : std::string(1, c);
@@ -523,12 +551,14 @@ json read_scenario_json(const fs::path& file) {
   // A scenario is a few kB; even a 10⁵-point polygon is a few MB.
   const auto size = fs::file_size(file, ec);
   if (!ec && size > (64u << 20))
-    throw InputError(name, "is " + std::to_string(size) + " bytes, larger than any scenario (64 MiB)", "check that this is the scenario file");
+    throw InputError(name, "is " + std::to_string(size) + " bytes, larger than any scenario (64 MiB)",
+                     "check that this is the scenario file");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(name, "cannot open the scenario file", "check the path and its permissions");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (text.find_first_not_of(" \t\r\n") == std::string::npos)
-    throw InputError(name, "is empty", "write the scenario as one JSON object, {\"container\": ..., \"fluid\": ..., ...} (docs/scenario.md)");
+    throw InputError(name, "is empty",
+                     "write the scenario as one JSON object, {\"container\": ..., \"fluid\": ..., ...} (docs/scenario.md)");
   // nlohmann skips a UTF-8 byte-order mark but reads UTF-16 and UTF-32 as garbage bytes.
   const auto starts = [&](const char* bom, std::size_t n) { return text.size() >= n && text.compare(0, n, bom, n) == 0; };
   if (starts("\xFF\xFE", 2) || starts("\xFE\xFF", 2) || starts("\x00\x00\xFE\xFF", 4))
@@ -552,7 +582,8 @@ bool is_param_override(const std::string& o) { return o.rfind(kParamPrefix, 0) =
 json read_scenario_document(const fs::path& file, const std::vector<std::string>& overrides) {
   json doc = read_scenario_json(file);
   if (!doc.is_object())
-    throw InputError(file.string() + ": /", std::string("the scenario must be a JSON object, got ") + (doc.is_array() ? "an " : "a ") + doc.type_name(),
+    throw InputError(file.string() + ": /",
+                     std::string("the scenario must be a JSON object, got ") + (doc.is_array() ? "an " : "a ") + doc.type_name(),
                      "write the whole scenario as one object: { \"container\": ..., \"fluid\": [...], ... }");
   std::vector<std::string> general;
   for (const auto& o : overrides)
@@ -584,7 +615,8 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
   top.text("documentation", "");  // free text explaining the case (sources, choices)
 
   // Container (geometry/ validates its own keys).
-  if (!top.has("container")) throw InputError(where + "/container", "is required", "add e.g. \"container\": {\"type\": \"box\", \"width\": 4, \"height\": 3}");
+  if (!top.has("container"))
+    throw InputError(where + "/container", "is required", "add e.g. \"container\": {\"type\": \"box\", \"width\": 4, \"height\": 3}");
   s.container = geometry::Container::from_json(top.raw("container"), top.path("container"));
   top.set_resolved("container", s.container->describe());
 
@@ -592,8 +624,10 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
   JsonReader res(top.raw("resolution"), top.path("resolution"));
   // A micron (continuum still holds) to 100 m (a coarse ocean-scale preview).
   if (!res.has("dx")) throw InputError(res.path("dx"), "is required but missing", "add \"resolution\": {\"dx\": <metres>}");
-  s.physics.dx = res.in_range("dx", 0.0, 1e-6, 100.0, "m", "the initial particle spacing, e.g. 0.02 (a tenth of the column's width or less)");
-  const double h_over_dx = res.in_range("h_over_dx", 1.3, 1.0, 3.0, "", "1.3 (PySPH, DualSPHysics) to 2; below 1 a particle has too few neighbours");
+  s.physics.dx =
+      res.in_range("dx", 0.0, 1e-6, 100.0, "m", "the initial particle spacing, e.g. 0.02 (a tenth of the column's width or less)");
+  const double h_over_dx =
+      res.in_range("h_over_dx", 1.3, 1.0, 3.0, "", "1.3 (PySPH, DualSPHysics) to 2; below 1 a particle has too few neighbours");
   res.finish();
   top.set_resolved("resolution", res.resolved());
   s.physics.h = h_over_dx * s.physics.dx;
@@ -613,11 +647,10 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
   s.physics.gx = g[0];
   s.physics.gy = g[1];
   s.physics.eos.gamma = ph.in_range("gamma", 7.0, 1.0, 10.0, "", "7 for water (Batchelor 1967; Monaghan 1994)");
-  s.physics.eos.background = ph.in_range("background_pressure", 0.0, 0.0, 1e7, "Pa",
-                                         "0 (none) or a small fraction of B (Adami, Hu & Adams 2012, eq. 28)");
+  s.physics.eos.background =
+      ph.in_range("background_pressure", 0.0, 0.0, 1e7, "Pa", "0 (none) or a small fraction of B (Adami, Hu & Adams 2012, eq. 28)");
   const double c0_given = ph.in_range("c0", 0.0, 0.0, 1e5, "m/s", "omit it (0) for c0 = c0_factor·√(2 g H)");
-  const double c0_factor = ph.in_range("c0_factor", 10.0, 1.0, 1000.0, "",
-                                       "10 (Mach ≈ 0.1: density within ~1 %, Monaghan 1994)");
+  const double c0_factor = ph.in_range("c0_factor", 10.0, 1.0, 1000.0, "", "10 (Mach ≈ 0.1: density within ~1 %, Monaghan 1994)");
   s.physics.kernel.type = kernel_type(ph.choice("kernel", "wendland_c2", {"wendland_c2", "cubic_spline"}));
   s.physics.kernel.h = s.physics.h;
   s.physics.alpha = ph.in_range("alpha", 0.1, 0.0, 10.0, "", "alpha ≈ 0.01–0.1 for water");
@@ -683,8 +716,8 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
   s.time.max_steps = static_cast<std::int64_t>(whole_in(t, "max_steps", 5.0e7, 1.0, 1e12, "omit it (5e7) or give a whole number of steps"));
   s.time.sort_every = static_cast<int>(whole_in(t, "sort_every", 25, 0.0, 1e6, "omit it (25); 0 never re-sorts"));
   s.time.checkpoint_at = t.in_range("checkpoint_at", -1.0, -kMaxTime, kMaxTime, "s", "omit it (-1: never) or give a time before time.end");
-  s.time.checkpoint_every = t.in_range("checkpoint_every", 0.0, 0.0, 1e6, "s",
-                                       "a tenth of time.end or so; 0 (the default) writes no periodic checkpoint");
+  s.time.checkpoint_every =
+      t.in_range("checkpoint_every", 0.0, 0.0, 1e6, "s", "a tenth of time.end or so; 0 (the default) writes no periodic checkpoint");
   s.time.dt_floor_fraction = t.positive("dt_floor_fraction", 1e-3);
   if (!(s.time.dt_floor_fraction < 1.0))
     throw InputError(t.path("dt_floor_fraction"), "must lie in (0, 1), got " + std::to_string(s.time.dt_floor_fraction),
@@ -698,34 +731,40 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
   JsonReader bd(top.raw("boundary"), top.path("boundary"));
   const std::string named = bd.text("name", "");  // no default: the core names no treatment
   if (named.size() > 200 || std::any_of(named.begin(), named.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20; }))
-    throw InputError(bd.path("name"), "is not a plugin name (control characters, or longer than 200 bytes)", "`wallbench plugins` lists the names");
+    throw InputError(bd.path("name"), "is not a plugin name (control characters, or longer than 200 bytes)",
+                     "`wallbench plugins` lists the names");
   const json& params = bd.raw("params");
   const json& by_plugin = bd.raw("params_by_plugin");
   bd.finish();
   if (!by_plugin.is_null() && !by_plugin.is_object())
-    throw InputError(bd.path("params_by_plugin"), "must be an object {plugin name: {params}}", "write \"params_by_plugin\": {\"lennard_jones\": {\"p1\": 12}}");
+    throw InputError(bd.path("params_by_plugin"), "must be an object {plugin name: {params}}",
+                     "write \"params_by_plugin\": {\"lennard_jones\": {\"p1\": 12}}");
   // Checked for every plugin, not just the one that runs: merging a non-object below threw a raw
   // nlohmann type error (exit 4), and a compare run would meet it only at that plugin's turn.
   if (by_plugin.is_object())
     for (auto it = by_plugin.begin(); it != by_plugin.end(); ++it)
       if (!it.value().is_object())
-        throw InputError(bd.path("params_by_plugin") + "/" + it.key(), "must be an object of parameters, got " + std::string(it.value().type_name()),
+        throw InputError(bd.path("params_by_plugin") + "/" + it.key(),
+                         "must be an object of parameters, got " + std::string(it.value().type_name()),
                          "write \"" + it.key() + "\": {\"name\": value, ...}");
   s.boundary_name = boundary_override.empty() ? named : boundary_override;
   json chosen = json::object();
   if (by_plugin.is_object() && by_plugin.contains(s.boundary_name)) chosen = by_plugin.at(s.boundary_name);
   if (s.boundary_name == named && params.is_object()) chosen.update(params);
   chosen.update(set_params);
-  if (!params.is_null() && !params.is_object()) throw InputError(bd.path("params"), "must be an object", "write \"params\": {\"name\": value}");
+  if (!params.is_null() && !params.is_object())
+    throw InputError(bd.path("params"), "must be an object", "write \"params\": {\"name\": value}");
   s.boundary_params = chosen;
   top.set_resolved("boundary", {{"name", s.boundary_name}, {"params", chosen}});
 
   // Explicit plugin libraries.
   const json& plugins = top.raw("plugins");
   if (!plugins.is_null()) {
-    if (!plugins.is_array()) throw InputError(top.path("plugins"), "must be an array of library paths", "write \"plugins\": [\"path/to/libwallbench_x.so\"]");
+    if (!plugins.is_array())
+      throw InputError(top.path("plugins"), "must be an array of library paths", "write \"plugins\": [\"path/to/libwallbench_x.so\"]");
     for (std::size_t i = 0; i < plugins.size(); ++i) {
-      if (!plugins[i].is_string()) throw InputError(top.path("plugins") + "/" + std::to_string(i), "must be a string path", "quote the path");
+      if (!plugins[i].is_string())
+        throw InputError(top.path("plugins") + "/" + std::to_string(i), "must be a string path", "quote the path");
       fs::path p = plugins[i].get<std::string>();
       if (!p.is_absolute()) p = base / p;
       const std::string pw = top.path("plugins") + "/" + std::to_string(i);

@@ -27,26 +27,47 @@ void permute(std::vector<T>& v, const std::vector<std::uint32_t>& order, std::ve
 // the equation of state's exponent fixed at compile time for γ = 7, so that they vectorise. Each
 // also books the dissipation D and wall work W of its half-kick (docs/core.md, "The energy ledger").
 struct KickArrays {
-  double *__restrict x, *__restrict y, *__restrict vx, *__restrict vy, *__restrict rho, *__restrict p, *__restrict c;
-  const double *__restrict mass;
-  const double *__restrict ax, *__restrict ay, *__restrict vax, *__restrict vay, *__restrict drho, *__restrict ddiff;
-  const double *__restrict wax, *__restrict way, *__restrict wdrho;
-  double *__restrict vhx, *__restrict vhy, *__restrict rho_half;
+  double* __restrict x, * __restrict y, * __restrict vx, * __restrict vy, * __restrict rho, * __restrict p, * __restrict c;
+  const double* __restrict mass;
+  const double* __restrict ax, * __restrict ay, * __restrict vax, * __restrict vay, * __restrict drho, * __restrict ddiff;
+  const double* __restrict wax, * __restrict way, * __restrict wdrho;
+  double* __restrict vhx, * __restrict vhy, * __restrict rho_half;
   KickArrays(FluidParticles& f, const Rates& r, double* hx, double* hy, double* rh)
-      : x(f.x.data()), y(f.y.data()), vx(f.vx.data()), vy(f.vy.data()), rho(f.rho.data()), p(f.p.data()), c(f.c.data()),
-        mass(f.mass.data()), ax(r.ax.data()), ay(r.ay.data()), vax(r.vax.data()), vay(r.vay.data()), drho(r.drho.data()),
-        ddiff(r.ddiff.data()), wax(r.wall.ax.data()), way(r.wall.ay.data()), wdrho(r.wall.drho.data()), vhx(hx), vhy(hy),
+      : x(f.x.data()),
+        y(f.y.data()),
+        vx(f.vx.data()),
+        vy(f.vy.data()),
+        rho(f.rho.data()),
+        p(f.p.data()),
+        c(f.c.data()),
+        mass(f.mass.data()),
+        ax(r.ax.data()),
+        ay(r.ay.data()),
+        vax(r.vax.data()),
+        vay(r.vay.data()),
+        drho(r.drho.data()),
+        ddiff(r.ddiff.data()),
+        wax(r.wall.ax.data()),
+        way(r.wall.ay.data()),
+        wdrho(r.wall.drho.data()),
+        vhx(hx),
+        vhy(hy),
         rho_half(rh) {}
 };
-struct KickResult { double dissipated = 0, wall_work = 0; bool bad = false; };
+struct KickResult {
+  double dissipated = 0, wall_work = 0;
+  bool bad = false;
+};
 
 // One half-kick of particle i from (v0, ρ0) with the rates in `a`: the new v and ρ, the total
 // acceleration and density rate, and the D and W it books (docs/core.md, "The energy ledger"),
 // with v̄ and ρ̄ the means over the half-kick.
-struct HalfKick { double vx, vy, rho, ax, ay, drho, dissipated, wall_work; };
+struct HalfKick {
+  double vx, vy, rho, ax, ay, drho, dissipated, wall_work;
+};
 template <bool kSeven>
-inline HalfKick half_kick(const KickArrays& a, std::size_t i, double v0x, double v0y, double rho0, double gx, double gy,
-                          double half, const TaitEOS::Folded& law) {
+inline HalfKick half_kick(const KickArrays& a, std::size_t i, double v0x, double v0y, double rho0, double gx, double gy, double half,
+                          const TaitEOS::Folded& law) {
   const double m = a.mass[i];
   const double ax = a.ax[i] + a.vax[i] + a.wax[i] + gx, ay = a.ay[i] + a.vay[i] + a.way[i] + gy;
   const double drho = a.drho[i] + a.ddiff[i] + a.wdrho[i];
@@ -69,10 +90,12 @@ KickResult first_kick(const KickArrays& a, double gx, double gy, double dt, cons
     const HalfKick k = half_kick<kSeven>(a, i, a.vx[i], a.vy[i], a.rho[i], gx, gy, half, law);
     dD += k.dissipated;
     dW += k.wall_work;
-    a.vhx[i] = k.vx; a.vhy[i] = k.vy; a.rho_half[i] = k.rho;
+    a.vhx[i] = k.vx;
+    a.vhy[i] = k.vy;
+    a.rho_half[i] = k.rho;
     a.x[i] += dt * k.vx;
     a.y[i] += dt * k.vy;
-    a.vx[i] = k.vx + half * k.ax;   // predicted v*(t_{n+1})
+    a.vx[i] = k.vx + half * k.ax;  // predicted v*(t_{n+1})
     a.vy[i] = k.vy + half * k.ay;
     const double rho_pred = k.rho + half * k.drho;  // predicted ρ*(t_{n+1})
     a.rho[i] = rho_pred;
@@ -93,7 +116,9 @@ KickResult second_kick(const KickArrays& a, double gx, double gy, double dt, con
     const HalfKick k = half_kick<kSeven>(a, i, a.vhx[i], a.vhy[i], a.rho_half[i], gx, gy, half, law);
     dD += k.dissipated;
     dW += k.wall_work;
-    a.vx[i] = k.vx; a.vy[i] = k.vy; a.rho[i] = k.rho;
+    a.vx[i] = k.vx;
+    a.vy[i] = k.vy;
+    a.rho[i] = k.rho;
     a.p[i] = law.pressure<kSeven>(k.rho);
     a.c[i] = law.sound_speed<kSeven>(k.rho);
     // x − x is 0 for a finite x and NaN otherwise: one test for every field, no branch.
@@ -105,7 +130,9 @@ KickResult second_kick(const KickArrays& a, double gx, double gy, double dt, con
 }  // namespace
 
 Simulation::Simulation(const Scenario& scenario, std::shared_ptr<BoundaryTreatment> boundary)
-    : scenario_(scenario), boundary_(std::move(boundary)), rates_(std::make_unique<Rates>()),
+    : scenario_(scenario),
+      boundary_(std::move(boundary)),
+      rates_(std::make_unique<Rates>()),
       cell_ordered_(std::make_unique<detail::CellOrdered>()) {
   stages_ = boundary_->stages();
 }
@@ -146,19 +173,24 @@ void Simulation::place_fluid() {
         // A clipped fill keeps the clearance an aligned lattice has from its wall (dx/2).
         if (block.clip_to_container && (!inside || clearance < 0.5 * dx)) continue;
         if (!inside || clearance < 0.25 * dx)
-          throw InputError(where, "the fluid block reaches outside the container (particle at (" + std::to_string(pos.x) + ", " +
-                                      std::to_string(pos.y) + ") is " + (clearance < 0 ? "outside" : "closer than dx/4 to the wall") + ")",
-                           "move or shrink the block so that it lies inside the container, or set \"clip_to_container\": true to fill only its part inside");
+          throw InputError(where,
+                           "the fluid block reaches outside the container (particle at (" + std::to_string(pos.x) + ", " +
+                               std::to_string(pos.y) + ") is " + (clearance < 0 ? "outside" : "closer than dx/4 to the wall") + ")",
+                           "move or shrink the block so that it lies inside the container, or set \"clip_to_container\": true to fill only "
+                           "its part inside");
         double rho = ph.eos.rho0;
         if (scenario_.hydrostatic_initial_density && gmag > 0) {
           const double depth = top - (-g.dot(pos)) / gmag;  // below the block's surface
           rho = ph.eos.density(ph.eos.rho0 * gmag * depth);
         }
-        fluid_.x.push_back(pos.x); fluid_.y.push_back(pos.y);
+        fluid_.x.push_back(pos.x);
+        fluid_.y.push_back(pos.y);
         const geometry::Point2 arm = pos - centre;  // rigid rotation ω × r
         fluid_.vx.push_back(block.velocity.x - block.angular_velocity * arm.y);
         fluid_.vy.push_back(block.velocity.y + block.angular_velocity * arm.x);
-        fluid_.rho.push_back(rho); fluid_.p.push_back(0.0); fluid_.c.push_back(0.0);
+        fluid_.rho.push_back(rho);
+        fluid_.p.push_back(0.0);
+        fluid_.c.push_back(0.0);
         fluid_.mass.push_back(ph.fluid_mass);
         fluid_.id.push_back(next_id++);
       }
@@ -198,9 +230,12 @@ void Simulation::set_up() {
   SetupContext setup{*scenario_.container, ph, fluid_};
   boundary_->setup(setup, wall_);
   rates_->resize(n);
-  vhx_.assign(n, 0.0); vhy_.assign(n, 0.0); rho_half_.assign(n, 0.0);
+  vhx_.assign(n, 0.0);
+  vhy_.assign(n, 0.0);
+  rho_half_.assign(n, 0.0);
   clearance_.assign(n, 0.0);
-  ref_x_ = fluid_.x; ref_y_ = fluid_.y;
+  ref_x_ = fluid_.x;
+  ref_y_ = fluid_.y;
   outside_.assign(n, 0);
   escaped_.assign(n, 0);
   crossed_.assign(n, 0);
@@ -243,9 +278,18 @@ void Simulation::settle() {
       return;
     }
     measure_energy();
-    if (time_ >= S.min_time && ledger_.kinetic < settle_.kinetic_threshold) { settle_.ended_by = "kinetic"; break; }
-    if (time_ >= S.max_time) { settle_.ended_by = "time_limit"; break; }
-    if (steps_ >= scenario_.time.max_steps) { settle_.ended_by = "step_limit"; break; }  // a bad τ never hangs the run
+    if (time_ >= S.min_time && ledger_.kinetic < settle_.kinetic_threshold) {
+      settle_.ended_by = "kinetic";
+      break;
+    }
+    if (time_ >= S.max_time) {
+      settle_.ended_by = "time_limit";
+      break;
+    }
+    if (steps_ >= scenario_.time.max_steps) {
+      settle_.ended_by = "step_limit";
+      break;
+    }  // a bad τ never hangs the run
   }
   settling_ = false;
   settle_.duration = time_;
@@ -270,7 +314,10 @@ void Simulation::settle() {
   double row = 0.0;
   int count = 0;
   for (std::size_t i = 0; i < n; ++i)
-    if (d[i] < least + 0.5 * ph.dx) { row += d[i]; ++count; }
+    if (d[i] < least + 0.5 * ph.dx) {
+      row += d[i];
+      ++count;
+    }
   settle_.standoff_min = least;
   settle_.standoff_first_row = count ? row / count : NAN;
   settle_.outside_at_release = outside;
@@ -319,8 +366,8 @@ void Simulation::build_gate_images() {
       if (d <= 0.0 || d >= support) continue;
       const auto [ix, iy] = f.with_normal_part(2.0 * g.offset - a, fluid_.x[i], fluid_.y[i]);
       const auto [ivx, ivy] = f.with_normal_part(-f.along_normal(fluid_.vx[i], fluid_.vy[i]), fluid_.vx[i], fluid_.vy[i]);
-      settle_wall_.push_back(ix, iy, ivx, ivy, fluid_.rho[i], fluid_.p[i], fluid_.c[i], fluid_.mass[i], 0.0 - g.normal.x,
-                             0.0 - g.normal.y, -1, static_cast<std::int64_t>(i));
+      settle_wall_.push_back(ix, iy, ivx, ivy, fluid_.rho[i], fluid_.p[i], fluid_.c[i], fluid_.mass[i], 0.0 - g.normal.x, 0.0 - g.normal.y,
+                             -1, static_cast<std::int64_t>(i));
     }
   }
   settle_grid_.build(settle_wall_.x.data(), settle_wall_.y.data(), settle_wall_.size(), support);
@@ -341,8 +388,7 @@ void Simulation::hold_at_gates_and_damp(double dt) {
       const double a = f.along_normal(fluid_.x[i], fluid_.y[i]);
       if (a - g.offset >= 0.0) {
         ++held;
-        std::tie(fluid_.x[i], fluid_.y[i]) =
-            f.with_normal_part(2.0 * g.offset - a - 1e-6 * scenario_.physics.dx, fluid_.x[i], fluid_.y[i]);
+        std::tie(fluid_.x[i], fluid_.y[i]) = f.with_normal_part(2.0 * g.offset - a - 1e-6 * scenario_.physics.dx, fluid_.x[i], fluid_.y[i]);
         const double vn = f.along_normal(fluid_.vx[i], fluid_.vy[i]);
         if (vn > 0.0) std::tie(fluid_.vx[i], fluid_.vy[i]) = f.with_normal_part(-vn, fluid_.vx[i], fluid_.vy[i]);
       }
@@ -366,10 +412,9 @@ void Simulation::sort_by_cell() {
   std::vector<std::int64_t> si;
   std::vector<int> sn;
   std::vector<char> sc;
-  for (auto* v : {&fluid_.x, &fluid_.y, &fluid_.vx, &fluid_.vy, &fluid_.rho, &fluid_.p, &fluid_.c, &fluid_.mass,
-                  &clearance_, &ref_x_, &ref_y_, &rates_->ax, &rates_->ay, &rates_->vax, &rates_->vay,
-                  &rates_->drho, &rates_->ddiff, &rates_->mu_max, &rates_->wall.ax,
-                  &rates_->wall.ay, &rates_->wall.drho})
+  for (auto* v : {&fluid_.x,    &fluid_.y,     &fluid_.vx,     &fluid_.vy,      &fluid_.rho,      &fluid_.p,        &fluid_.c,
+                  &fluid_.mass, &clearance_,   &ref_x_,        &ref_y_,         &rates_->ax,      &rates_->ay,      &rates_->vax,
+                  &rates_->vay, &rates_->drho, &rates_->ddiff, &rates_->mu_max, &rates_->wall.ax, &rates_->wall.ay, &rates_->wall.drho})
     permute(*v, order, sd);
   permute(fluid_.id, order, si);
   permute(rates_->neighbours, order, sn);
@@ -424,9 +469,9 @@ void Simulation::evaluate_rates(double time_of_state) {
 double Simulation::core_time_step(double c, double speed, double mu, double accel) const {
   const auto& ph = scenario_.physics;
   const auto& t = scenario_.time;
-  double dt = t.cfl * ph.h / (c + speed);                                                  // acoustic CFL on c + |v|
-  dt = std::min(dt, t.cfl * ph.h / (c + 1.2 * (ph.alpha * c + ph.beta * mu) + mu));         // viscous (Monaghan 1992)
-  if (accel > 0) dt = std::min(dt, t.force_factor * std::sqrt(ph.h / accel));               // force criterion
+  double dt = t.cfl * ph.h / (c + speed);                                            // acoustic CFL on c + |v|
+  dt = std::min(dt, t.cfl * ph.h / (c + 1.2 * (ph.alpha * c + ph.beta * mu) + mu));  // viscous (Monaghan 1992)
+  if (accel > 0) dt = std::min(dt, t.force_factor * std::sqrt(ph.h / accel));        // force criterion
   return dt;
 }
 
@@ -451,8 +496,10 @@ double Simulation::choose_time_step(double* criteria_dt) const {
   }
   if (criteria_dt) *criteria_dt = dt;
   const double remaining = settling_ ? INFINITY : t.end - time_;
-  if (remaining > 0 && dt > remaining) dt = remaining;
-  else if (remaining > 0 && dt > 0.5 * remaining) dt = 0.5 * remaining;  // no sliver of a last step
+  if (remaining > 0 && dt > remaining)
+    dt = remaining;
+  else if (remaining > 0 && dt > 0.5 * remaining)
+    dt = 0.5 * remaining;  // no sliver of a last step
   return dt;
 }
 
@@ -470,9 +517,9 @@ bool Simulation::advance() {
     dt_first_ = criteria_dt;
   } else if (!(criteria_dt >= scenario_.time.dt_floor_fraction * dt_first_)) {
     // A collapsing step is a blow-up in slow motion; stop before stepping, the state intact.
-    divergence_.reason = "the time step collapsed to " + std::to_string(criteria_dt) + " s, below time.dt_floor_fraction = " +
-                         std::to_string(scenario_.time.dt_floor_fraction) + " of the first step's " +
-                         std::to_string(dt_first_) + " s (the particles listed set it)";
+    divergence_.reason = "the time step collapsed to " + std::to_string(criteria_dt) +
+                         " s, below time.dt_floor_fraction = " + std::to_string(scenario_.time.dt_floor_fraction) +
+                         " of the first step's " + std::to_string(dt_first_) + " s (the particles listed set it)";
     divergence_.particle_ids = ids_setting_time_step(kMaxDivergenceIds);
     return false;
   }
@@ -493,7 +540,8 @@ bool Simulation::advance() {
   // Kick (½dt with the rates at t_{n+1}).
   t0 = omp_get_wtime();
   KickArrays second{fluid_, *rates_, vhx_.data(), vhy_.data(), rho_half_.data()};
-  const KickResult k2 = law.seven ? second_kick<true>(second, ph.gx, ph.gy, dt, law, n) : second_kick<false>(second, ph.gx, ph.gy, dt, law, n);
+  const KickResult k2 =
+      law.seven ? second_kick<true>(second, ph.gx, ph.gy, dt, law, n) : second_kick<false>(second, ph.gx, ph.gy, dt, law, n);
   ledger_.dissipated += k2.dissipated;
   ledger_.wall_work_force += k2.wall_work;
   const bool bad = k2.bad;
@@ -530,8 +578,8 @@ bool Simulation::advance() {
     // evaluation (one per correcting step).
     bool changed = false;
     for (std::size_t i = 0; i < n && !changed; ++i)
-      changed = fluid_.x[i] != pre_constraint_[i] || fluid_.y[i] != pre_constraint_[n + i] ||
-                fluid_.vx[i] != pre_constraint_[2 * n + i] || fluid_.vy[i] != pre_constraint_[3 * n + i];
+      changed = fluid_.x[i] != pre_constraint_[i] || fluid_.y[i] != pre_constraint_[n + i] || fluid_.vx[i] != pre_constraint_[2 * n + i] ||
+                fluid_.vy[i] != pre_constraint_[3 * n + i];
     if (changed) {
       profile_.boundary += omp_get_wtime() - t0;
       evaluate_rates(time_ + dt);
@@ -678,14 +726,29 @@ void Simulation::momentum(double& px, double& py, double& angular) const {
 // ---- checkpoints ---------------------------------------------------------------------------------
 namespace {
 nlohmann::json pack_rates(const Rates& r) {
-  return {{"ax", r.ax}, {"ay", r.ay}, {"vax", r.vax}, {"vay", r.vay}, {"drho", r.drho}, {"ddiff", r.ddiff},
-          {"neighbours", r.neighbours}, {"mu_max", r.mu_max}, {"wall_ax", r.wall.ax}, {"wall_ay", r.wall.ay},
+  return {{"ax", r.ax},
+          {"ay", r.ay},
+          {"vax", r.vax},
+          {"vay", r.vay},
+          {"drho", r.drho},
+          {"ddiff", r.ddiff},
+          {"neighbours", r.neighbours},
+          {"mu_max", r.mu_max},
+          {"wall_ax", r.wall.ax},
+          {"wall_ay", r.wall.ay},
           {"wall_drho", r.wall.drho}};
 }
 void unpack_rates(const nlohmann::json& j, Rates& r) {
-  j.at("ax").get_to(r.ax); j.at("ay").get_to(r.ay); j.at("vax").get_to(r.vax); j.at("vay").get_to(r.vay);
-  j.at("drho").get_to(r.drho); j.at("ddiff").get_to(r.ddiff); j.at("neighbours").get_to(r.neighbours);
-  j.at("mu_max").get_to(r.mu_max); j.at("wall_ax").get_to(r.wall.ax); j.at("wall_ay").get_to(r.wall.ay);
+  j.at("ax").get_to(r.ax);
+  j.at("ay").get_to(r.ay);
+  j.at("vax").get_to(r.vax);
+  j.at("vay").get_to(r.vay);
+  j.at("drho").get_to(r.drho);
+  j.at("ddiff").get_to(r.ddiff);
+  j.at("neighbours").get_to(r.neighbours);
+  j.at("mu_max").get_to(r.mu_max);
+  j.at("wall_ax").get_to(r.wall.ax);
+  j.at("wall_ay").get_to(r.wall.ay);
   j.at("wall_drho").get_to(r.wall.drho);
 }
 }  // namespace
@@ -693,15 +756,17 @@ void unpack_rates(const nlohmann::json& j, Rates& r) {
 nlohmann::json Simulation::checkpoint() const {
   nlohmann::json j;
   j["format"] = "wallbench-checkpoint-3";
-  j["time"] = time_; j["dt"] = dt_; j["steps"] = steps_; j["dt_first"] = dt_first_;
+  j["time"] = time_;
+  j["dt"] = dt_;
+  j["steps"] = steps_;
+  j["dt_first"] = dt_first_;
   // p and c as the last evaluation left them (from the predicted density), not as the EOS gives
   // them from ρ now: the next time step reads c, so only these continue bit-identically.
-  j["fluid"] = {{"x", fluid_.x}, {"y", fluid_.y}, {"vx", fluid_.vx}, {"vy", fluid_.vy}, {"rho", fluid_.rho},
+  j["fluid"] = {{"x", fluid_.x}, {"y", fluid_.y}, {"vx", fluid_.vx},     {"vy", fluid_.vy}, {"rho", fluid_.rho},
                 {"p", fluid_.p}, {"c", fluid_.c}, {"mass", fluid_.mass}, {"id", fluid_.id}};
-  j["wall"] = {{"x", wall_.x}, {"y", wall_.y}, {"vx", wall_.vx}, {"vy", wall_.vy}, {"vvx", wall_.vvx}, {"vvy", wall_.vvy},
-               {"rho", wall_.rho}, {"p", wall_.p},
-               {"c", wall_.c}, {"mass", wall_.mass}, {"nx", wall_.nx}, {"ny", wall_.ny}, {"drho", wall_.drho},
-               {"layer", wall_.layer}, {"source", wall_.source}};
+  j["wall"] = {{"x", wall_.x},     {"y", wall_.y},     {"vx", wall_.vx},     {"vy", wall_.vy},       {"vvx", wall_.vvx},
+               {"vvy", wall_.vvy}, {"rho", wall_.rho}, {"p", wall_.p},       {"c", wall_.c},         {"mass", wall_.mass},
+               {"nx", wall_.nx},   {"ny", wall_.ny},   {"drho", wall_.drho}, {"layer", wall_.layer}, {"source", wall_.source}};
   j["rates"] = pack_rates(*rates_);
   j["clearance"] = clearance_;
   j["clearance_ref_x"] = ref_x_;
@@ -709,16 +774,25 @@ nlohmann::json Simulation::checkpoint() const {
   j["outside"] = std::vector<int>(outside_.begin(), outside_.end());
   j["escaped"] = std::vector<int>(escaped_.begin(), escaped_.end());
   j["crossed"] = std::vector<int>(crossed_.begin(), crossed_.end());
-  j["ledger"] = {{"dissipated", ledger_.dissipated}, {"wall_work_force", ledger_.wall_work_force},
-                 {"wall_work_constraint", ledger_.wall_work_constraint}, {"e0", ledger_.e0}};
-  j["penetration"] = {{"outside_max", penetration_.outside_max}, {"crossings", penetration_.crossings},
-                      {"max_depth", penetration_.max_depth}};
-  j["settle"] = {{"enabled", settle_.enabled}, {"duration", settle_.duration}, {"steps", settle_.steps},
-                 {"ended_by", settle_.ended_by}, {"kinetic_at_release", settle_.kinetic_at_release},
-                 {"kinetic_threshold", settle_.kinetic_threshold}, {"wall_work_force", settle_.wall_work_force},
-                 {"wall_work_constraint", settle_.wall_work_constraint}, {"crossings", settle_.crossings},
-                 {"outside_at_release", settle_.outside_at_release}, {"standoff_min", settle_.standoff_min},
-                 {"standoff_first_row", settle_.standoff_first_row}, {"gate_corrections", settle_.gate_corrections}};
+  j["ledger"] = {{"dissipated", ledger_.dissipated},
+                 {"wall_work_force", ledger_.wall_work_force},
+                 {"wall_work_constraint", ledger_.wall_work_constraint},
+                 {"e0", ledger_.e0}};
+  j["penetration"] = {
+      {"outside_max", penetration_.outside_max}, {"crossings", penetration_.crossings}, {"max_depth", penetration_.max_depth}};
+  j["settle"] = {{"enabled", settle_.enabled},
+                 {"duration", settle_.duration},
+                 {"steps", settle_.steps},
+                 {"ended_by", settle_.ended_by},
+                 {"kinetic_at_release", settle_.kinetic_at_release},
+                 {"kinetic_threshold", settle_.kinetic_threshold},
+                 {"wall_work_force", settle_.wall_work_force},
+                 {"wall_work_constraint", settle_.wall_work_constraint},
+                 {"crossings", settle_.crossings},
+                 {"outside_at_release", settle_.outside_at_release},
+                 {"standoff_min", settle_.standoff_min},
+                 {"standoff_first_row", settle_.standoff_first_row},
+                 {"gate_corrections", settle_.gate_corrections}};
   j["boundary_state"] = boundary_->save_state();
   return j;
 }
@@ -727,19 +801,42 @@ void Simulation::restore(const nlohmann::json& j) {
   if (j.value("format", "") != "wallbench-checkpoint-3")
     throw InputError("checkpoint", "is not a wallbench checkpoint (format " + j.value("format", std::string("?")) + ")",
                      "pass a checkpoint.json written by `wallbench run`");
-  time_ = j.at("time"); dt_ = j.at("dt"); steps_ = j.at("steps"); dt_first_ = j.value("dt_first", 0.0);
+  time_ = j.at("time");
+  dt_ = j.at("dt");
+  steps_ = j.at("steps");
+  dt_first_ = j.value("dt_first", 0.0);
   const auto& f = j.at("fluid");
-  f.at("x").get_to(fluid_.x); f.at("y").get_to(fluid_.y); f.at("vx").get_to(fluid_.vx); f.at("vy").get_to(fluid_.vy);
-  f.at("rho").get_to(fluid_.rho); f.at("mass").get_to(fluid_.mass); f.at("id").get_to(fluid_.id);
-  f.at("p").get_to(fluid_.p); f.at("c").get_to(fluid_.c);
+  f.at("x").get_to(fluid_.x);
+  f.at("y").get_to(fluid_.y);
+  f.at("vx").get_to(fluid_.vx);
+  f.at("vy").get_to(fluid_.vy);
+  f.at("rho").get_to(fluid_.rho);
+  f.at("mass").get_to(fluid_.mass);
+  f.at("id").get_to(fluid_.id);
+  f.at("p").get_to(fluid_.p);
+  f.at("c").get_to(fluid_.c);
   const std::size_t n = fluid_.x.size();
   const auto& w = j.at("wall");
-  w.at("x").get_to(wall_.x); w.at("y").get_to(wall_.y); w.at("vx").get_to(wall_.vx); w.at("vy").get_to(wall_.vy);
-  w.at("rho").get_to(wall_.rho); w.at("p").get_to(wall_.p); w.at("c").get_to(wall_.c); w.at("mass").get_to(wall_.mass);
-  w.at("nx").get_to(wall_.nx); w.at("ny").get_to(wall_.ny); w.at("drho").get_to(wall_.drho);
-  w.at("layer").get_to(wall_.layer); w.at("source").get_to(wall_.source);
-  if (w.contains("vvx")) { w.at("vvx").get_to(wall_.vvx); w.at("vvy").get_to(wall_.vvy); }
-  else { wall_.vvx = wall_.vx; wall_.vvy = wall_.vy; }
+  w.at("x").get_to(wall_.x);
+  w.at("y").get_to(wall_.y);
+  w.at("vx").get_to(wall_.vx);
+  w.at("vy").get_to(wall_.vy);
+  w.at("rho").get_to(wall_.rho);
+  w.at("p").get_to(wall_.p);
+  w.at("c").get_to(wall_.c);
+  w.at("mass").get_to(wall_.mass);
+  w.at("nx").get_to(wall_.nx);
+  w.at("ny").get_to(wall_.ny);
+  w.at("drho").get_to(wall_.drho);
+  w.at("layer").get_to(wall_.layer);
+  w.at("source").get_to(wall_.source);
+  if (w.contains("vvx")) {
+    w.at("vvx").get_to(wall_.vvx);
+    w.at("vvy").get_to(wall_.vvy);
+  } else {
+    wall_.vvx = wall_.vx;
+    wall_.vvy = wall_.vy;
+  }
   wall_grid_built_ = false;
   rates_->resize(n);
   unpack_rates(j.at("rates"), *rates_);
@@ -752,7 +849,9 @@ void Simulation::restore(const nlohmann::json& j) {
   outside_.assign(out.begin(), out.end());
   escaped_.assign(esc.begin(), esc.end());
   crossed_.assign(crs.begin(), crs.end());
-  vhx_.assign(n, 0.0); vhy_.assign(n, 0.0); rho_half_.assign(n, 0.0);
+  vhx_.assign(n, 0.0);
+  vhy_.assign(n, 0.0);
+  rho_half_.assign(n, 0.0);
   const auto& led = j.at("ledger");
   ledger_.dissipated = led.at("dissipated");
   ledger_.wall_work_force = led.at("wall_work_force");
@@ -763,12 +862,19 @@ void Simulation::restore(const nlohmann::json& j) {
   penetration_.crossings = pen.at("crossings");
   penetration_.max_depth = pen.at("max_depth");
   const auto& st = j.at("settle");
-  settle_.enabled = st.at("enabled"); settle_.duration = st.at("duration"); settle_.steps = st.at("steps");
-  settle_.ended_by = st.at("ended_by"); settle_.kinetic_at_release = st.at("kinetic_at_release");
-  settle_.kinetic_threshold = st.at("kinetic_threshold"); settle_.wall_work_force = st.at("wall_work_force");
-  settle_.wall_work_constraint = st.at("wall_work_constraint"); settle_.crossings = st.at("crossings");
-  settle_.outside_at_release = st.at("outside_at_release"); settle_.standoff_min = st.at("standoff_min");
-  settle_.standoff_first_row = st.at("standoff_first_row").is_number() ? st.at("standoff_first_row").get<double>() : NAN; settle_.gate_corrections = st.at("gate_corrections");
+  settle_.enabled = st.at("enabled");
+  settle_.duration = st.at("duration");
+  settle_.steps = st.at("steps");
+  settle_.ended_by = st.at("ended_by");
+  settle_.kinetic_at_release = st.at("kinetic_at_release");
+  settle_.kinetic_threshold = st.at("kinetic_threshold");
+  settle_.wall_work_force = st.at("wall_work_force");
+  settle_.wall_work_constraint = st.at("wall_work_constraint");
+  settle_.crossings = st.at("crossings");
+  settle_.outside_at_release = st.at("outside_at_release");
+  settle_.standoff_min = st.at("standoff_min");
+  settle_.standoff_first_row = st.at("standoff_first_row").is_number() ? st.at("standoff_first_row").get<double>() : NAN;
+  settle_.gate_corrections = st.at("gate_corrections");
   boundary_->load_state(j.at("boundary_state"));
   std::int64_t now = 0;
   for (char o : outside_) now += o;

@@ -56,13 +56,13 @@ struct CellOrdered {
 };
 
 struct Rates {
-  std::vector<double> ax, ay;     // pressure part of fluid–fluid acceleration
-  std::vector<double> vax, vay;   // artificial-viscosity part of fluid–fluid acceleration
-  std::vector<double> drho;       // continuity, fluid–fluid
-  std::vector<double> ddiff;      // δ-SPH density diffusion
-  std::vector<int> neighbours;    // fluid neighbours within the support (free-surface / spray tests)
-  std::vector<double> mu_max;     // max_j |h v_ij·x_ij/(r²+ϕ²)| (viscous time-step criterion)
-  WallTerms wall;                 // everything the wall adds (core-summed wall particles + plugin terms)
+  std::vector<double> ax, ay;    // pressure part of fluid–fluid acceleration
+  std::vector<double> vax, vay;  // artificial-viscosity part of fluid–fluid acceleration
+  std::vector<double> drho;      // continuity, fluid–fluid
+  std::vector<double> ddiff;     // δ-SPH density diffusion
+  std::vector<int> neighbours;   // fluid neighbours within the support (free-surface / spray tests)
+  std::vector<double> mu_max;    // max_j |h v_ij·x_ij/(r²+ϕ²)| (viscous time-step criterion)
+  WallTerms wall;                // everything the wall adds (core-summed wall particles + plugin terms)
   void resize(std::size_t n) {
     for (auto* v : {&ax, &ay, &vax, &vay, &drho, &ddiff, &mu_max}) v->assign(n, 0.0);
     neighbours.assign(n, 0);
@@ -71,9 +71,7 @@ struct Rates {
 };
 
 // Whether the hydrostatic (Fourtakas et al. 2019) form of δ-SPH is on: it needs ρ^H per particle.
-inline bool uses_hydrostatic_delta(const Physics& ph) {
-  return ph.delta_sph > 0.0 && ph.delta_hydrostatic && ph.gravity_magnitude() > 0.0;
-}
+inline bool uses_hydrostatic_delta(const Physics& ph) { return ph.delta_sph > 0.0 && ph.delta_hydrostatic && ph.gravity_magnitude() > 0.0; }
 
 // Gathers the fluid into cell order (the order of `fgrid`, built on the current positions).
 inline void gather_cell_ordered(const Physics& ph, const FluidParticles& f, const NeighbourGrid& fgrid, CellOrdered& s) {
@@ -85,13 +83,20 @@ inline void gather_cell_ordered(const Physics& ph, const FluidParticles& f, cons
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t i = order[k];
-    s.x[k] = f.x[i]; s.y[k] = f.y[i]; s.vx[k] = f.vx[i]; s.vy[k] = f.vy[i];
-    s.rho[k] = f.rho[i]; s.c[k] = f.c[i]; s.mass[k] = f.mass[i];
+    s.x[k] = f.x[i];
+    s.y[k] = f.y[i];
+    s.vx[k] = f.vx[i];
+    s.vy[k] = f.vy[i];
+    s.rho[k] = f.rho[i];
+    s.c[k] = f.c[i];
+    s.mass[k] = f.mass[i];
     s.sum_ax[k] = s.sum_ay[k] = s.sum_vax[k] = s.sum_vay[k] = s.sum_drho[k] = s.sum_ddiff[k] = 0.0;
     s.sum_mu_max[k] = s.sum_count[k] = 0.0;
     s.p_over_rho2[k] = f.p[i] / (f.rho[i] * f.rho[i]);
     // Fourtakas et al. (2019), eq. 11: ρ^H from the depth below the reference free surface (Tait).
-    if (hydro) s.rho_hydro[k] = ph.eos.density(ph.eos.rho0 * gmag * std::max(0.0, ph.delta_reference_height + (ph.gx * f.x[i] + ph.gy * f.y[i]) / gmag));
+    if (hydro)
+      s.rho_hydro[k] =
+          ph.eos.density(ph.eos.rho0 * gmag * std::max(0.0, ph.delta_reference_height + (ph.gx * f.x[i] + ph.gy * f.y[i]) / gmag));
   }
 }
 
@@ -100,12 +105,16 @@ inline void gather_cell_ordered(const Physics& ph, const FluidParticles& f, cons
 // candidate beyond the support gets W′ = 0 from the kernel and is masked out of the viscous
 // criterion; lanes past `end` (the arrays are padded) are masked to zero and, in the last group,
 // not written back.
-struct PairSums { lanes::D ax{}, ay{}, vax{}, vay{}, drho{}, ddiff{}, mu_max{}, count{}; };
-struct PairConstants { double h, eta2, r2max, alpha, beta, delta2; };  // delta2 = 2 δ h c0
+struct PairSums {
+  lanes::D ax{}, ay{}, vax{}, vay{}, drho{}, ddiff{}, mu_max{}, count{};
+};
+struct PairConstants {
+  double h, eta2, r2max, alpha, beta, delta2;
+};  // delta2 = 2 δ h c0
 
 template <class K, bool kDelta, bool kHydro>
-inline void forward_run(const K& kernel, CellOrdered& s, std::uint32_t k, std::uint32_t begin, std::uint32_t end,
-                        const PairConstants& pc, PairSums& own) {
+inline void forward_run(const K& kernel, CellOrdered& s, std::uint32_t k, std::uint32_t begin, std::uint32_t end, const PairConstants& pc,
+                        PairSums& own) {
   using lanes::D;
   using lanes::load;
   const double* __restrict x = s.x.data();
@@ -117,7 +126,7 @@ inline void forward_run(const K& kernel, CellOrdered& s, std::uint32_t k, std::u
   const double* __restrict c = s.c.data();
   const double* __restrict m = s.mass.data();
   const double* __restrict rho_h = s.rho_hydro.data();
-  double* const sums[8] = {s.sum_ax.data(), s.sum_ay.data(), s.sum_vax.data(), s.sum_vay.data(),
+  double* const sums[8] = {s.sum_ax.data(),   s.sum_ay.data(),    s.sum_vax.data(),    s.sum_vay.data(),
                            s.sum_drho.data(), s.sum_ddiff.data(), s.sum_mu_max.data(), s.sum_count.data()};
   const double xi = x[k], yi = y[k], vxi = vx[k], vyi = vy[k], rhoi = rho[k], ci = c[k], pi_rho2 = pr2[k], mi = m[k];
   const double rhoh_i = kHydro ? rho_h[k] : 0.0, vol_i = mi / rhoi;
@@ -131,7 +140,7 @@ inline void forward_run(const K& kernel, CellOrdered& s, std::uint32_t k, std::u
     const D gx = dx * fr, gy = dy * fr;
     const D dvx = vxi - load(vx + j), dvy = vyi - load(vy + j);
     const D mj = load(m + j), rhoj = load(rho + j);
-    const D dvg = dvx * gx + dvy * gy;               // v_ij·∇_iW_ij = v_ji·∇_jW_ji
+    const D dvg = dvx * gx + dvy * gy;  // v_ij·∇_iW_ij = v_ji·∇_jW_ji
     const D pterm = pi_rho2 + load(pr2 + j);
     // Π_ij acts only between approaching particles (v_ij·x_ij < 0) inside the support.
     const D vdotx = lanes::select(inside, lanes::min(dvx * dx + dvy * dy, 0.0), zero);
@@ -150,8 +159,10 @@ inline void forward_run(const K& kernel, CellOrdered& s, std::uint32_t k, std::u
       diff_j = -common * vol_i;
     }
     own.drho += mj * dvg;
-    own.ax -= mj * px; own.ay -= mj * py;
-    own.vax -= mj * qx; own.vay -= mj * qy;
+    own.ax -= mj * px;
+    own.ay -= mj * py;
+    own.vax -= mj * qx;
+    own.vay -= mj * qy;
     own.ddiff += diff_i;
     own.mu_max = lanes::max(own.mu_max, mu_abs);
     own.count += count;
@@ -174,8 +185,8 @@ inline void forward_run(const K& kernel, CellOrdered& s, std::uint32_t k, std::u
 }
 
 template <class K, bool kDelta, bool kHydro>
-void compute_rates_impl(const K& kernel, const Physics& ph, const FluidParticles& f, const NeighbourGrid& fgrid,
-                        CellOrdered& s, const WallParticles* wall, const NeighbourGrid* wgrid, Rates& out) {
+void compute_rates_impl(const K& kernel, const Physics& ph, const FluidParticles& f, const NeighbourGrid& fgrid, CellOrdered& s,
+                        const WallParticles* wall, const NeighbourGrid* wgrid, Rates& out) {
   const std::size_t n = f.size();
   const double h = ph.h, eta2 = (ph.eta_factor * h) * (ph.eta_factor * h);
   const double alpha = ph.alpha, beta = ph.beta, support = kernel.support();
@@ -196,9 +207,12 @@ void compute_rates_impl(const K& kernel, const Physics& ph, const FluidParticles
         fgrid.for_each_forward_run(k, s.x[k], s.y[k], support, [&](std::uint32_t begin, std::uint32_t end) {
           forward_run<K, kDelta, kHydro>(kernel, s, k, begin, end, pc, own);
         });
-        s.sum_ax[k] += lanes::sum(own.ax); s.sum_ay[k] += lanes::sum(own.ay);
-        s.sum_vax[k] += lanes::sum(own.vax); s.sum_vay[k] += lanes::sum(own.vay);
-        s.sum_drho[k] += lanes::sum(own.drho); s.sum_ddiff[k] += lanes::sum(own.ddiff);
+        s.sum_ax[k] += lanes::sum(own.ax);
+        s.sum_ay[k] += lanes::sum(own.ay);
+        s.sum_vax[k] += lanes::sum(own.vax);
+        s.sum_vay[k] += lanes::sum(own.vay);
+        s.sum_drho[k] += lanes::sum(own.drho);
+        s.sum_ddiff[k] += lanes::sum(own.ddiff);
         s.sum_mu_max[k] = std::max(s.sum_mu_max[k], lanes::max_of(own.mu_max));
         s.sum_count[k] += lanes::sum(own.count);
       }
@@ -208,8 +222,13 @@ void compute_rates_impl(const K& kernel, const Physics& ph, const FluidParticles
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t i = order[k];
-    out.ax[i] = s.sum_ax[k]; out.ay[i] = s.sum_ay[k]; out.vax[i] = s.sum_vax[k]; out.vay[i] = s.sum_vay[k];
-    out.drho[i] = s.sum_drho[k]; out.ddiff[i] = s.sum_ddiff[k]; out.neighbours[i] = static_cast<int>(s.sum_count[k]);
+    out.ax[i] = s.sum_ax[k];
+    out.ay[i] = s.sum_ay[k];
+    out.vax[i] = s.sum_vax[k];
+    out.vay[i] = s.sum_vay[k];
+    out.drho[i] = s.sum_drho[k];
+    out.ddiff[i] = s.sum_ddiff[k];
+    out.neighbours[i] = static_cast<int>(s.sum_count[k]);
     double mu_max = s.sum_mu_max[k];
 
     // Wall particles that join the sums: the same equations with the wall particle's state. Their
@@ -222,11 +241,16 @@ void compute_rates_impl(const K& kernel, const Physics& ph, const FluidParticles
     if (with_wall) {
       const double xi = s.x[k], yi = s.y[k], vxi = s.vx[k], vyi = s.vy[k], rhoi = s.rho[k], ci = s.c[k];
       const double pi_rho2 = s.p_over_rho2[k];
-      const double* wx = wall->x.data(); const double* wy = wall->y.data();
-      const double* wvx = wall->vx.data(); const double* wvy = wall->vy.data();
-      const double* wvvx = wall->vvx.data(); const double* wvvy = wall->vvy.data();
-      const double* wrho = wall->rho.data(); const double* wp = wall->p.data();
-      const double* wc = wall->c.data(); const double* wm = wall->mass.data();
+      const double* wx = wall->x.data();
+      const double* wy = wall->y.data();
+      const double* wvx = wall->vx.data();
+      const double* wvy = wall->vy.data();
+      const double* wvvx = wall->vvx.data();
+      const double* wvvy = wall->vvy.data();
+      const double* wrho = wall->rho.data();
+      const double* wp = wall->p.data();
+      const double* wc = wall->c.data();
+      const double* wm = wall->mass.data();
       auto pairs = [&](auto mode) {
         constexpr WallViscosity kMode = decltype(mode)::value;
         wgrid->for_each_neighbour(xi, yi, wx, wy, support, [&](std::uint32_t b, double dx, double dy, double r2) {
@@ -239,8 +263,10 @@ void compute_rates_impl(const K& kernel, const Physics& ph, const FluidParticles
           double pterm = pi_rho2 + wp[b] / (wrho[b] * wrho[b]);
           if constexpr (kMode != WallViscosity::none) {
             double vdotx;
-            if constexpr (kMode == WallViscosity::same_velocity) vdotx = dvx * dx + dvy * dy;
-            else vdotx = (vxi - wvvx[b]) * dx + (vyi - wvvy[b]) * dy;
+            if constexpr (kMode == WallViscosity::same_velocity)
+              vdotx = dvx * dx + dvy * dy;
+            else
+              vdotx = (vxi - wvvx[b]) * dx + (vyi - wvvy[b]) * dy;
             if (vdotx < 0.0) {
               const double mu = h * vdotx / (r2 + eta2);
               pterm += (-alpha * 0.5 * (ci + wc[b]) * mu + beta * mu * mu) / (0.5 * (rhoi + wrho[b]));
@@ -254,11 +280,16 @@ void compute_rates_impl(const K& kernel, const Physics& ph, const FluidParticles
       using Same = std::integral_constant<WallViscosity, WallViscosity::same_velocity>;
       using Own = std::integral_constant<WallViscosity, WallViscosity::own_velocity>;
       using None = std::integral_constant<WallViscosity, WallViscosity::none>;
-      if (wall->viscosity == WallViscosity::own_velocity) pairs(Own{});
-      else if (wall->viscosity == WallViscosity::none) pairs(None{});
-      else pairs(Same{});
+      if (wall->viscosity == WallViscosity::own_velocity)
+        pairs(Own{});
+      else if (wall->viscosity == WallViscosity::none)
+        pairs(None{});
+      else
+        pairs(Same{});
     }
-    out.wall.ax[i] = wax; out.wall.ay[i] = way; out.wall.drho[i] = wdrho;
+    out.wall.ax[i] = wax;
+    out.wall.ay[i] = way;
+    out.wall.drho[i] = wdrho;
     out.mu_max[i] = mu_max;
   }
 }
@@ -267,13 +298,16 @@ void compute_rates_impl(const K& kernel, const Physics& ph, const FluidParticles
 // δ-SPH and its hydrostatic variant are compile-time switches, so the common case carries no
 // per-pair test for them.
 template <class K>
-void compute_rates(const K& kernel, const Physics& ph, const FluidParticles& f, const NeighbourGrid& fgrid,
-                   CellOrdered& s, const WallParticles* wall, const NeighbourGrid* wgrid, Rates& out) {
+void compute_rates(const K& kernel, const Physics& ph, const FluidParticles& f, const NeighbourGrid& fgrid, CellOrdered& s,
+                   const WallParticles* wall, const NeighbourGrid* wgrid, Rates& out) {
   const bool delta = ph.delta_sph > 0.0;
   const bool hydro = uses_hydrostatic_delta(ph);
-  if (!delta) compute_rates_impl<K, false, false>(kernel, ph, f, fgrid, s, wall, wgrid, out);
-  else if (!hydro) compute_rates_impl<K, true, false>(kernel, ph, f, fgrid, s, wall, wgrid, out);
-  else compute_rates_impl<K, true, true>(kernel, ph, f, fgrid, s, wall, wgrid, out);
+  if (!delta)
+    compute_rates_impl<K, false, false>(kernel, ph, f, fgrid, s, wall, wgrid, out);
+  else if (!hydro)
+    compute_rates_impl<K, true, false>(kernel, ph, f, fgrid, s, wall, wgrid, out);
+  else
+    compute_rates_impl<K, true, true>(kernel, ph, f, fgrid, s, wall, wgrid, out);
 }
 
 // dρ_b/dt of wall particles from their fluid neighbours (Crespo et al. 2007, eq. 2: the boundary

@@ -30,21 +30,30 @@ void data_array(std::ostream& out, const char* name, const char* type, int compo
   out << "        </DataArray>\n";
 }
 
-void write_vtu(const fs::path& file, double time, std::size_t n, const double* x, const double* y, const double* vx,
-               const double* vy, const double* rho, const double* p, const std::int64_t* id, int type) {
+void write_vtu(const fs::path& file, double time, std::size_t n, const double* x, const double* y, const double* vx, const double* vy,
+               const double* rho, const double* p, const std::int64_t* id, int type) {
   std::ostringstream out;
   out << std::setprecision(9);
   out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-      << "  <UnstructuredGrid>\n    <FieldData>\n      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" format=\"ascii\">"
+      << "  <UnstructuredGrid>\n    <FieldData>\n      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" "
+         "format=\"ascii\">"
       << time << "</DataArray>\n    </FieldData>\n"
       << "    <Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\"" << n << "\">\n      <PointData>\n";
-  data_array(out, "velocity", "Float64", 3, n, [&](std::size_t i) { std::ostringstream s; s << std::setprecision(9) << vx[i] << ' ' << vy[i] << " 0"; return s.str(); });
+  data_array(out, "velocity", "Float64", 3, n, [&](std::size_t i) {
+    std::ostringstream s;
+    s << std::setprecision(9) << vx[i] << ' ' << vy[i] << " 0";
+    return s.str();
+  });
   data_array(out, "density", "Float64", 1, n, [&](std::size_t i) { return rho[i]; });
   data_array(out, "pressure", "Float64", 1, n, [&](std::size_t i) { return p[i]; });
   data_array(out, "id", "Int64", 1, n, [&](std::size_t i) { return id ? id[i] : static_cast<std::int64_t>(i); });
   data_array(out, "type", "Int32", 1, n, [&](std::size_t) { return type; });
   out << "      </PointData>\n      <Points>\n";
-  data_array(out, "Points", "Float64", 3, n, [&](std::size_t i) { std::ostringstream s; s << std::setprecision(12) << x[i] << ' ' << y[i] << " 0"; return s.str(); });
+  data_array(out, "Points", "Float64", 3, n, [&](std::size_t i) {
+    std::ostringstream s;
+    s << std::setprecision(12) << x[i] << ' ' << y[i] << " 0";
+    return s.str();
+  });
   out << "      </Points>\n      <Cells>\n";
   data_array(out, "connectivity", "Int64", 1, n, [&](std::size_t i) { return i; });
   data_array(out, "offsets", "Int64", 1, n, [&](std::size_t i) { return i + 1; });

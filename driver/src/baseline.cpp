@@ -25,11 +25,11 @@ namespace {
 // (X >= v) and "max_abs_X" (|X| <= v), the format of the first baselines; several constraints on one
 // figure intersect. Each figure is one check (one JUnit test case) named X.
 struct Figure {
-  const char* name;      // check name and baseline key
-  const char* pointer;   // where the figure is in the row (summary.json + driver block)
-  bool count;            // a particle count: written one-sided (max only), rounded up to an integer
-  bool written;          // --write-baseline bounds it when the run measured it
-  double floor;          // absolute floor of the written half-width: round-off and thread-order noise only
+  const char* name;     // check name and baseline key
+  const char* pointer;  // where the figure is in the row (summary.json + driver block)
+  bool count;           // a particle count: written one-sided (max only), rounded up to an integer
+  bool written;         // --write-baseline bounds it when the run measured it
+  double floor;         // absolute floor of the written half-width: round-off and thread-order noise only
 };
 const Figure kFigures[] = {
     // penetration counts: one-sided (fewer escapes is never a regression)
@@ -59,7 +59,10 @@ const Figure kFigures[] = {
 
 // Figures that no longer exist, and what replaced them (an old baseline naming one is bad input
 // with this hint rather than "unknown bound").
-struct Removed { const char* name; const char* replacement; };
+struct Removed {
+  const char* name;
+  const char* replacement;
+};
 const Removed kRemoved[] = {
     {"bottom_pressure_rel_error",
      "validation.bottom_pressure was replaced by validation.hydrostatic_field: bound "
@@ -111,8 +114,14 @@ Band band_of(const nlohmann::json& entry, const std::string& figure) {
         if (v.contains("max")) b.hi = std::min(b.hi, v["max"].get<double>());
         b.any = true;
         break;
-      case KeyForm::Max: b.hi = std::min(b.hi, v.get<double>()); b.any = true; break;
-      case KeyForm::Min: b.lo = std::max(b.lo, v.get<double>()); b.any = true; break;
+      case KeyForm::Max:
+        b.hi = std::min(b.hi, v.get<double>());
+        b.any = true;
+        break;
+      case KeyForm::Min:
+        b.lo = std::max(b.lo, v.get<double>());
+        b.any = true;
+        break;
       case KeyForm::MaxAbs:
         b.lo = std::max(b.lo, -std::fabs(v.get<double>()));
         b.hi = std::min(b.hi, std::fabs(v.get<double>()));
@@ -140,11 +149,20 @@ std::string xml_escape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -164,9 +182,7 @@ std::string rule_text() {
        "(escaped_total, crossings, crossed_particles) have only a max: fewer escapes is never a regression. "
        "A bound whose figure was not measured fails. Written by --write-baseline around the measured m as "
        "[m - d, m + d], d = max("
-    << kRelative
-    << " |m|, floor), rounded outward to 3 significant digits; counts: max = ceil(m + max("
-    << kRelative
+    << kRelative << " |m|, floor), rounded outward to 3 significant digits; counts: max = ceil(m + max(" << kRelative
     << " m, floor)). The floor (per figure in 'margins') only absorbs round-off and thread-order noise. Edit "
        "by hand to tighten or loosen, and say why in 'note'. Plugins missing from the baseline are reported "
        "as skipped, not gated.";
@@ -227,8 +243,8 @@ nlohmann::json load_baseline(const std::filesystem::path& file) {
         if (kf.figure == r.name) throw InputError(at, std::string("the figure ") + r.name + " no longer exists", r.replacement);
       if (!figure_named(kf.figure))
         throw InputError(at, "unknown bound",
-                         "a figure's band is \"X\": {\"min\": lo, \"max\": hi} (or max_X, min_X, max_abs_X) with X one of: " +
-                             names + "; other keys: status, measured, note");
+                         "a figure's band is \"X\": {\"min\": lo, \"max\": hi} (or max_X, min_X, max_abs_X) with X one of: " + names +
+                             "; other keys: status, measured, note");
       if (kf.form == KeyForm::Band) {
         if (!f->is_object() || f->empty())
           throw InputError(at, "a band must be an object {\"min\": lo, \"max\": hi} (at least one of them)",
@@ -248,8 +264,7 @@ nlohmann::json load_baseline(const std::filesystem::path& file) {
   return b;
 }
 
-std::vector<Check> check_against_baseline(const nlohmann::json& baseline, const std::vector<CaseResult>& results,
-                                          bool all_selected) {
+std::vector<Check> check_against_baseline(const nlohmann::json& baseline, const std::vector<CaseResult>& results, bool all_selected) {
   std::vector<Check> checks;
   const auto& plugins = baseline["plugins"];
   std::set<std::string> seen;
@@ -258,8 +273,8 @@ std::vector<Check> check_against_baseline(const nlohmann::json& baseline, const 
     seen.insert(r.spec.boundary);
     const auto row = case_row(r);
     if (!plugins.contains(r.spec.boundary)) {
-      checks.push_back({r.spec.boundary, "baseline", true, true,
-                        "no entry in the baseline: not gated (add it with --write-baseline)", r.elapsed_s});
+      checks.push_back(
+          {r.spec.boundary, "baseline", true, true, "no entry in the baseline: not gated (add it with --write-baseline)", r.elapsed_s});
       continue;
     }
     const auto& entry = plugins[r.spec.boundary];
@@ -267,11 +282,10 @@ std::vector<Check> check_against_baseline(const nlohmann::json& baseline, const 
     // "unsupported" is the plugin's up-front refusal of the container: a pair the baseline records
     // as refused may now run (ok); a pair the baseline ran must not become refused.
     const bool refused = r.status == "unsupported";
-    const bool status_ok = expected == "unsupported" ? (refused || r.status == "ok")
-                                                     : !refused && status_severity(r.status) <= status_severity(expected);
+    const bool status_ok =
+        expected == "unsupported" ? (refused || r.status == "ok") : !refused && status_severity(r.status) <= status_severity(expected);
     Check st{r.spec.boundary, "status", status_ok, false, "", r.elapsed_s};
-    st.message = "status " + r.status + ", baseline allows " + expected +
-                 (r.note.empty() ? "" : " (" + r.note + ")");
+    st.message = "status " + r.status + ", baseline allows " + expected + (r.note.empty() ? "" : " (" + r.note + ")");
     checks.push_back(st);
     if (refused) continue;  // a refused pair has no figures to check
     for (const auto& fig : kFigures) {
@@ -312,8 +326,7 @@ std::vector<Check> check_against_baseline(const nlohmann::json& baseline, const 
     for (const auto& r : results) interrupted = interrupted || (r.spec.boundary == it.key());
     if (all_selected && !interrupted)
       checks.push_back({it.key(), "present", false, false,
-                        "plugin is in the baseline but was not found by `wallbench plugins` (not built? renamed?)",
-                        0.0});
+                        "plugin is in the baseline but was not found by `wallbench plugins` (not built? renamed?)", 0.0});
     else
       checks.push_back({it.key(), "present", true, true, "not part of this comparison", 0.0});
   }
@@ -338,8 +351,7 @@ JunitProperties junit_properties(const std::vector<CaseResult>& results, bool wi
     if (r.spec.sweep.empty()) continue;
     auto& props = out[(with_scenario ? r.spec.scenario + "." : std::string()) + r.spec.label()];
     props.clear();
-    for (const auto& v : r.spec.sweep)
-      props.push_back({v.key, v.value.is_string() ? v.value.get<std::string>() : v.value.dump()});
+    for (const auto& v : r.spec.sweep) props.push_back({v.key, v.value.is_string() ? v.value.get<std::string>() : v.value.dump()});
   }
   return out;
 }
@@ -355,27 +367,24 @@ void write_junit(const std::filesystem::path& file, const std::string& suite, co
   }
   std::ofstream out(file);
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  out << "<testsuites name=\"wallbench compare\" tests=\"" << checks.size() << "\" failures=\"" << failures
-      << "\" errors=\"0\" skipped=\"" << skipped << "\" time=\"" << total << "\">\n";
-  out << "  <testsuite name=\"" << xml_escape(suite) << "\" tests=\"" << checks.size() << "\" failures=\""
-      << failures << "\" errors=\"0\" skipped=\"" << skipped << "\" time=\"" << total << "\" timestamp=\""
-      << now_utc() << "\">\n";
+  out << "<testsuites name=\"wallbench compare\" tests=\"" << checks.size() << "\" failures=\"" << failures << "\" errors=\"0\" skipped=\""
+      << skipped << "\" time=\"" << total << "\">\n";
+  out << "  <testsuite name=\"" << xml_escape(suite) << "\" tests=\"" << checks.size() << "\" failures=\"" << failures
+      << "\" errors=\"0\" skipped=\"" << skipped << "\" time=\"" << total << "\" timestamp=\"" << now_utc() << "\">\n";
   for (const auto& c : checks) {
-    out << "    <testcase classname=\"" << xml_escape(suite + "." + c.plugin) << "\" name=\"" << xml_escape(c.name)
-        << "\" time=\"" << c.seconds << "\"";
+    out << "    <testcase classname=\"" << xml_escape(suite + "." + c.plugin) << "\" name=\"" << xml_escape(c.name) << "\" time=\""
+        << c.seconds << "\"";
     std::string props;
     if (const auto it = properties.find(c.plugin); it != properties.end()) {
       props = "\n      <properties>";
-      for (const auto& [k, v] : it->second)
-        props += "<property name=\"" + xml_escape(k) + "\" value=\"" + xml_escape(v) + "\"/>";
+      for (const auto& [k, v] : it->second) props += "<property name=\"" + xml_escape(k) + "\" value=\"" + xml_escape(v) + "\"/>";
       props += "</properties>";
     }
     out << ">" << props;
     if (c.skipped) {
       out << "\n      <skipped message=\"" << xml_escape(c.message) << "\"/>\n    </testcase>\n";
     } else if (!c.passed) {
-      out << "\n      <failure message=\"" << xml_escape(c.message) << "\">" << xml_escape(c.message)
-          << "</failure>\n    </testcase>\n";
+      out << "\n      <failure message=\"" << xml_escape(c.message) << "\">" << xml_escape(c.message) << "</failure>\n    </testcase>\n";
     } else {
       out << "\n      <system-out>" << xml_escape(c.message) << "</system-out>\n    </testcase>\n";
     }
@@ -471,8 +480,7 @@ void write_baseline(const std::filesystem::path& file, const std::string& scenar
           if (src[f.name].is_object() && src[f.name].contains(side)) band[side] = ordered(src[f.name][side]);
         e[f.name] = src[f.name].is_object() ? band : ordered(src[f.name]);
       }
-      for (const std::string& flat : {std::string("max_abs_") + f.name, std::string("max_") + f.name,
-                                     std::string("min_") + f.name})
+      for (const std::string& flat : {std::string("max_abs_") + f.name, std::string("max_") + f.name, std::string("min_") + f.name})
         if (src.contains(flat)) e[flat] = ordered(src[flat]);
     }
     for (auto f = src.begin(); f != src.end(); ++f)

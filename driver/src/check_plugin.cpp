@@ -43,17 +43,23 @@ std::string format(double v) {
 json to_json(const cf::CheckResult& r) {
   json figures = json::array();
   for (const auto& f : r.figures)
-    figures.push_back({{"key", f.key}, {"value", f.value}, {"kind", f.kind}, {"bound", f.bound.found() ? json(f.bound.value) : json()},
-                       {"bound_source", f.bound.source}, {"passed", f.passed}, {"message", f.message}});
-  return {{"check", r.check}, {"passed", r.passed()}, {"command", r.command}, {"elapsed_s", r.elapsed_s},
+    figures.push_back({{"key", f.key},
+                       {"value", f.value},
+                       {"kind", f.kind},
+                       {"bound", f.bound.found() ? json(f.bound.value) : json()},
+                       {"bound_source", f.bound.source},
+                       {"passed", f.passed},
+                       {"message", f.message}});
+  return {{"check", r.check},   {"passed", r.passed()},   {"command", r.command}, {"elapsed_s", r.elapsed_s},
           {"figures", figures}, {"problems", r.problems}, {"notes", r.notes}};
 }
 
 void print(const cf::CheckResult& r, const std::string& plugin) {
   for (const auto& f : r.figures) {
     std::printf("[check] %s %s = %s", plugin.c_str(), f.key.c_str(), format(f.value).c_str());
-    if (f.bound.found()) std::printf("  (%s %s from '%s')", f.kind == "at_least" ? "at least" : "bound", format(f.bound.value).c_str(),
-                                     f.bound.source.c_str());
+    if (f.bound.found())
+      std::printf("  (%s %s from '%s')", f.kind == "at_least" ? "at least" : "bound", format(f.bound.value).c_str(),
+                  f.bound.source.c_str());
     std::printf("  %s\n", f.passed ? "ok" : ("FAIL: " + f.message).c_str());
   }
   for (const auto& n : r.notes) std::printf("[check] %s %s: %s\n", plugin.c_str(), r.check.c_str(), n.c_str());
@@ -106,8 +112,11 @@ int check_plugin(const CheckOptions& o) {
   std::fflush(stdout);
 
   StopSignalGuard stop_guard;  // Ctrl-C stops the running case, not leaves it orphaned
-  json report = {{"plugin", ctx.plugin_name}, {"version", plugin->info().version}, {"library", library.string()},
-                 {"bounds_files", json::array()}, {"checks", json::array()}};
+  json report = {{"plugin", ctx.plugin_name},
+                 {"version", plugin->info().version},
+                 {"library", library.string()},
+                 {"bounds_files", json::array()},
+                 {"checks", json::array()}};
   for (const auto& f : ctx.bounds.files()) report["bounds_files"].push_back(fs::absolute(f).string());
   bool all_passed = true;
   for (const auto& c : checks) {
@@ -142,11 +151,13 @@ void register_check_plugin_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<CheckOptions>();
   CLI::App* cmd = app.add_subcommand("check-plugin", "Run the conformance checks on one plugin library (exit 1 when one fails)");
   cmd->add_option("library", o->library, "the plugin library, e.g. build/libwallbench_my_wall.so")->required();
-  cmd->add_option("--checks", o->checks, "comma-separated checks (default all): info, hydrostatic, impact_single, impact_blob, "
-                                         "impact_corner, energy_ledger, resume")
+  cmd->add_option("--checks", o->checks,
+                  "comma-separated checks (default all): info, hydrostatic, impact_single, impact_blob, "
+                  "impact_corner, energy_ledger, resume")
       ->delimiter(',');
-  cmd->add_option("--bounds", o->bounds, "a bounds file (format of the installed conformance/bounds.json) whose entries "
-                                         "replace the installed ones key by key");
+  cmd->add_option("--bounds", o->bounds,
+                  "a bounds file (format of the installed conformance/bounds.json) whose entries "
+                  "replace the installed ones key by key");
   cmd->add_option("--out", o->out, "keep every run and write check.json here (default: a temporary folder, removed when all pass)");
   cmd->add_option("--case-timeout", o->case_timeout, "wall-clock limit per run in s (default 600)");
   cmd->callback([o, &exit_code] { exit_code = check_plugin(*o); });

@@ -29,7 +29,6 @@
 #include "wallbench/run_estimate.hpp"
 #include "wallbench/scenario.hpp"
 
-
 namespace fs = std::filesystem;
 using nlohmann::json;
 
@@ -46,7 +45,7 @@ void write_case_record(const CaseResult& r) {
 
 namespace {
 
-constexpr double kDefaultCaseTimeout = 1800.0;  // s, when neither --case-timeout nor the scenario says
+constexpr double kDefaultCaseTimeout = 1800.0;       // s, when neither --case-timeout nor the scenario says
 constexpr const char* kPython = "/usr/bin/python3";  // Debian's, which has python3-matplotlib
 
 struct Options {
@@ -62,7 +61,7 @@ struct Options {
   std::vector<std::string> plugin_paths;
   int threads_per_case = 0;
   bool no_plots = false;
-  std::string resume;        // DIR of a compare to pick up (its study.json says what it was)
+  std::string resume;  // DIR of a compare to pick up (its study.json says what it was)
   double max_particle_steps = 0;
   std::string command_line;  // for the baseline's "command"
 };
@@ -72,9 +71,18 @@ constexpr const char* kStudyFormat = "wallbench-compare-study-1";
 json study_of(const Options& o) {
   std::vector<std::string> scenarios;
   for (const auto& f : o.scenarios) scenarios.push_back(fs::absolute(f).string());
-  return {{"format", kStudyFormat}, {"scenario", scenarios.front()}, {"scenarios", scenarios}, {"sweeps", o.sweeps},
-          {"boundaries", o.boundaries}, {"sets", o.sets}, {"refine", o.refine}, {"plugin_paths", o.plugin_paths}, {"case_timeout", o.case_timeout},
-          {"threads_per_case", o.threads_per_case}, {"jobs", o.jobs}, {"max_particle_steps", o.max_particle_steps},
+  return {{"format", kStudyFormat},
+          {"scenario", scenarios.front()},
+          {"scenarios", scenarios},
+          {"sweeps", o.sweeps},
+          {"boundaries", o.boundaries},
+          {"sets", o.sets},
+          {"refine", o.refine},
+          {"plugin_paths", o.plugin_paths},
+          {"case_timeout", o.case_timeout},
+          {"threads_per_case", o.threads_per_case},
+          {"jobs", o.jobs},
+          {"max_particle_steps", o.max_particle_steps},
           {"command_line", o.command_line}};
 }
 
@@ -90,15 +98,20 @@ Options resumed_options(const Options& given) {
   } catch (const std::exception& e) {
     throw InputError(file.string(), std::string("is not valid JSON: ") + e.what(), "pass the --out folder of an earlier compare");
   }
-  if (j.value("format", "") != kStudyFormat) throw InputError(file.string(), "is not a compare study file", "pass the --out folder of an earlier compare");
+  if (j.value("format", "") != kStudyFormat)
+    throw InputError(file.string(), "is not a compare study file", "pass the --out folder of an earlier compare");
   if (!given.scenarios.empty() || !given.sets.empty() || !given.sweeps.empty() || !given.boundaries.empty() || given.refine != 0 ||
       !given.out.empty())
-    throw InputError("--resume " + given.resume, "continues the study as it was defined; a scenario, --set, --sweep, --boundaries, --refine or --out cannot be given with it",
-                     "drop them (study.json holds them), or start a new compare in another folder");
+    throw InputError(
+        "--resume " + given.resume,
+        "continues the study as it was defined; a scenario, --set, --sweep, --boundaries, --refine or --out cannot be given with it",
+        "drop them (study.json holds them), or start a new compare in another folder");
   Options o = given;
   try {
-    if (j.contains("scenarios")) o.scenarios = j.at("scenarios").get<std::vector<std::string>>();
-    else o.scenarios = {j.at("scenario").get<std::string>()};  // a study written before several scenarios
+    if (j.contains("scenarios"))
+      o.scenarios = j.at("scenarios").get<std::vector<std::string>>();
+    else
+      o.scenarios = {j.at("scenario").get<std::string>()};  // a study written before several scenarios
     o.sweeps = j.value("sweeps", std::vector<std::string>{});
     o.boundaries = j.at("boundaries").get<std::vector<std::string>>();
     o.sets = j.at("sets").get<std::vector<std::string>>();
@@ -136,7 +149,11 @@ bool reuse_finished_case(CaseResult& r) {
   if (r.status == "interrupted" || r.status == "timeout") return false;
   std::ifstream sin(r.spec.out_dir / "summary.json");
   if (sin) {
-    try { r.summary = json::parse(sin); } catch (const std::exception&) { r.summary = nullptr; }
+    try {
+      r.summary = json::parse(sin);
+    } catch (const std::exception&) {
+      r.summary = nullptr;
+    }
   }
   return !r.summary.is_null() || r.status == "crashed" || r.status == "failed";
 }
@@ -189,10 +206,12 @@ std::vector<PluginInfo> parse_plugin_list(const CapturedRun& r, const std::strin
 
 // Every plugin `run` can load for this scenario: the ones discovered in the usual places plus the
 // scenario's explicit "plugins" library paths (relative to the scenario file).
-std::vector<PluginInfo> discover_plugins(const std::string& exe, const Options& o, const json& scenario,
-                                         const fs::path& scenario_path) {
+std::vector<PluginInfo> discover_plugins(const std::string& exe, const Options& o, const json& scenario, const fs::path& scenario_path) {
   std::vector<std::string> args = {"plugins", "--json"};
-  for (const auto& p : o.plugin_paths) { args.push_back("--plugin-path"); args.push_back(p); }
+  for (const auto& p : o.plugin_paths) {
+    args.push_back("--plugin-path");
+    args.push_back(p);
+  }
   auto found = parse_plugin_list(run_capture(exe, args), "");
   if (scenario.contains("plugins") && scenario["plugins"].is_array()) {
     std::set<std::string> libs;
@@ -254,8 +273,7 @@ void make_plots(const fs::path& out_dir) {
     std::cerr << "wallbench compare: warning: matplotlib is missing for " << kPython
               << "; no plots (apt-get install python3-matplotlib python3-numpy)\n";
   else if (r.exit_code != 0)
-    std::cerr << "wallbench compare: warning: the plot script failed (exit " << r.exit_code
-              << "); the tables are complete\n";
+    std::cerr << "wallbench compare: warning: the plot script failed (exit " << r.exit_code << "); the tables are complete\n";
   else if (!r.out.empty())
     std::cerr << r.out;
 }
@@ -268,11 +286,11 @@ void make_plots(const fs::path& out_dir) {
 //   any other scenario key          every plugin
 // A plugin a key does not apply to runs once for the key, not once per value.
 struct Sweep {
-  std::string text;                 // as given, for messages
-  std::string key, name;            // name: the column header (the parameter name for plugin keys)
+  std::string text;       // as given, for messages
+  std::string key, name;  // name: the column header (the parameter name for plugin keys)
   std::vector<json> values;
-  std::string only_plugin;          // params_by_plugin.P.X
-  std::string param;                // boundary.params.X: the parameter
+  std::string only_plugin;  // params_by_plugin.P.X
+  std::string param;        // boundary.params.X: the parameter
 };
 
 std::string value_text(const json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
@@ -295,7 +313,11 @@ Sweep parse_sweep(const std::string& text) {
     const std::string v = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
     if (v.empty()) throw InputError(where, "has an empty value (two commas, or a comma at an end)", fix);
     json parsed;
-    try { parsed = json::parse(v); } catch (const std::exception&) { parsed = v; }
+    try {
+      parsed = json::parse(v);
+    } catch (const std::exception&) {
+      parsed = v;
+    }
     for (const auto& w : s.values)
       if (w == parsed) throw InputError(where, "lists the value " + v + " twice", "give each value once");
     s.values.push_back(parsed);
@@ -327,8 +349,7 @@ std::string parameter_root(const std::string& p) { return p.substr(0, p.find('.'
 
 bool sweep_applies(const Sweep& s, const PluginInfo& p) {
   if (!s.only_plugin.empty()) return p.name == s.only_plugin;
-  if (!s.param.empty())
-    return std::find(p.parameters.begin(), p.parameters.end(), parameter_root(s.param)) != p.parameters.end();
+  if (!s.param.empty()) return std::find(p.parameters.begin(), p.parameters.end(), parameter_root(s.param)) != p.parameters.end();
   return true;
 }
 
@@ -378,7 +399,8 @@ ScenarioPlan plan_scenario(const Options& o, const std::string& file, const fs::
   if (requested.empty()) {
     where = file + ": /compare/boundaries";
     if (const auto* b = find_value(scenario, "/compare/boundaries")) {
-      if (b->is_string()) requested.push_back(b->get<std::string>());
+      if (b->is_string())
+        requested.push_back(b->get<std::string>());
       else if (b->is_array())
         for (const auto& x : *b)
           if (x.is_string()) requested.push_back(x.get<std::string>());
@@ -413,9 +435,9 @@ ScenarioPlan plan_scenario(const Options& o, const std::string& file, const fs::
                          "add it to --boundaries, or drop the sweep");
       const auto& params = info_of(s.only_plugin).parameters;
       if (std::find(params.begin(), params.end(), parameter_root(s.param)) == params.end())
-        throw InputError(w, s.only_plugin + " has no parameter '" + s.param + "'",
-                         "its parameters: " + (params.empty() ? std::string("none") : join(params, ", ")) +
-                             " (`wallbench plugins` lists them)");
+        throw InputError(
+            w, s.only_plugin + " has no parameter '" + s.param + "'",
+            "its parameters: " + (params.empty() ? std::string("none") : join(params, ", ")) + " (`wallbench plugins` lists them)");
     } else if (!s.param.empty()) {
       bool any = false;
       for (const auto& b : selected) any = any || sweep_applies(s, info_of(b));
@@ -442,8 +464,8 @@ ScenarioPlan plan_scenario(const Options& o, const std::string& file, const fs::
   // ---- which spacings -----------------------------------------------------------------------------
   std::vector<double>& refine_dx = plan.refine_dx;
   const auto* listed = find_value(scenario, "/compare/refine");
-  const bool dx_overridden = std::any_of(o.sets.begin(), o.sets.end(),
-                                         [](const std::string& s) { return s.rfind("resolution.dx=", 0) == 0; });
+  const bool dx_overridden =
+      std::any_of(o.sets.begin(), o.sets.end(), [](const std::string& s) { return s.rfind("resolution.dx=", 0) == 0; });
   // The study is opt-in (--refine N): the finest level costs ~ 2^(3(N-1)) times the comparison.
   // The scenario's compare.refine only says which spacings to use.
   const int levels = o.refine;
@@ -464,10 +486,8 @@ ScenarioPlan plan_scenario(const Options& o, const std::string& file, const fs::
   }
 
   // ---- the cases ------------------------------------------------------------------------------------
-  const double base_timeout =
-      o.case_timeout > 0 ? o.case_timeout : number_at(scenario, "/compare/case_timeout_s", kDefaultCaseTimeout);
-  auto add_case = [&](const std::string& b, const std::vector<SweepValue>& combo, int level, double case_dx,
-                      const fs::path& dir) {
+  const double base_timeout = o.case_timeout > 0 ? o.case_timeout : number_at(scenario, "/compare/case_timeout_s", kDefaultCaseTimeout);
+  auto add_case = [&](const std::string& b, const std::vector<SweepValue>& combo, int level, double case_dx, const fs::path& dir) {
     CaseSpec c;
     c.boundary = b;
     c.scenario = plan.name;
@@ -482,7 +502,10 @@ ScenarioPlan plan_scenario(const Options& o, const std::string& file, const fs::
     c.run_args = {"run", plan.path.string(), "--boundary", b, "--out", dir.string(), "--quiet"};
     std::vector<std::string> sets = o.sets;
     for (const auto& v : combo) sets.push_back(v.key + "=" + value_text(v.value));
-    for (const auto& s : sets) { c.run_args.push_back("--set"); c.run_args.push_back(s); }
+    for (const auto& s : sets) {
+      c.run_args.push_back("--set");
+      c.run_args.push_back(s);
+    }
     if (level > 0) {
       char buf[64];
       std::snprintf(buf, sizeof buf, "resolution.dx=%.10g", case_dx);
@@ -490,8 +513,14 @@ ScenarioPlan plan_scenario(const Options& o, const std::string& file, const fs::
       c.run_args.push_back(buf);
       sets.push_back(buf);
     }
-    for (const auto& p : o.plugin_paths) { c.run_args.push_back("--plugin-path"); c.run_args.push_back(p); }
-    if (o.max_particle_steps > 0) { c.run_args.push_back("--max-particle-steps"); c.run_args.push_back(format_number(o.max_particle_steps, 17)); }
+    for (const auto& p : o.plugin_paths) {
+      c.run_args.push_back("--plugin-path");
+      c.run_args.push_back(p);
+    }
+    if (o.max_particle_steps > 0) {
+      c.run_args.push_back("--max-particle-steps");
+      c.run_args.push_back(format_number(o.max_particle_steps, 17));
+    }
     // The queue's order (longest first): the estimate `run` itself makes (run_estimate.hpp).
     try {
       c.estimate = estimate_run(load_scenario(plan.path, sets, b)).particle_steps;
@@ -518,8 +547,7 @@ ScenarioPlan plan_scenario(const Options& o, const std::string& file, const fs::
   };
   auto case_folder = [](const std::string& b, const std::vector<SweepValue>& combo) {
     std::string f = b;
-    for (std::size_t k = 0; k < combo.size(); ++k)
-      f += (k == 0 ? "__" : "_") + sanitize(combo[k].name + "=" + value_text(combo[k].value));
+    for (std::size_t k = 0; k < combo.size(); ++k) f += (k == 0 ? "__" : "_") + sanitize(combo[k].name + "=" + value_text(combo[k].value));
     return f;
   };
   for (const auto& b : selected)
@@ -529,15 +557,13 @@ ScenarioPlan plan_scenario(const Options& o, const std::string& file, const fs::
     if (dx > 0 && std::fabs(rdx - dx) <= 1e-9 * dx) continue;  // the comparison itself
     ++level;
     for (const auto& b : selected)
-      for (const auto& combo : combos_of(b))
-        add_case(b, combo, level, rdx, out_dir / "refine" / dx_label(rdx) / case_folder(b, combo));
+      for (const auto& combo : combos_of(b)) add_case(b, combo, level, rdx, out_dir / "refine" / dx_label(rdx) / case_folder(b, combo));
   }
   return plan;
 }
 
 int run_compare(const Options& o, const MpiWorld& world) {
-  if (o.scenarios.empty())
-    throw InputError("wallbench compare", "no scenario given", "wallbench compare experiments/dam_break.json");
+  if (o.scenarios.empty()) throw InputError("wallbench compare", "no scenario given", "wallbench compare experiments/dam_break.json");
   const bool study = o.scenarios.size() > 1;
   std::vector<Sweep> sweeps;
   for (const auto& text : o.sweeps) {
@@ -569,8 +595,7 @@ int run_compare(const Options& o, const MpiWorld& world) {
     const fs::path stem = fs::path(file).stem();
     for (const auto& p : plans)
       if (p.path.stem() == stem)
-        throw InputError(file, "has the same file name as " + p.file + ": their folders in the study would be one",
-                         "rename one of them");
+        throw InputError(file, "has the same file name as " + p.file + ": their folders in the study would be one", "rename one of them");
     plans.push_back(plan_scenario(o, file, study ? out_dir / stem : out_dir, exe, sweeps));
   }
 
@@ -584,8 +609,7 @@ int run_compare(const Options& o, const MpiWorld& world) {
   // Rank 0 decides for all (the nodes are assumed alike).
   const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int jobs = distributed ? 1 : (o.jobs > 0 ? o.jobs : std::max(1, std::min<int>(static_cast<int>(cases.size()), cpus)));
-  const int auto_threads = distributed ? std::max(1, std::min(cpus, hardware / std::max(1, world.node_ranks)))
-                                       : std::max(1, cpus / jobs);
+  const int auto_threads = distributed ? std::max(1, std::min(cpus, hardware / std::max(1, world.node_ranks))) : std::max(1, cpus / jobs);
   const int threads = o.threads_per_case > 0 ? o.threads_per_case : auto_threads;
   for (auto& c : cases) {
     c.threads = threads;
@@ -622,15 +646,15 @@ int run_compare(const Options& o, const MpiWorld& world) {
     pending_index.push_back(i);
   }
   if (!o.resume.empty())
-    std::cerr << "wallbench compare: resuming " << o.out << ": " << cases.size() - pending.size() << " case(s) finished, "
-              << pending.size() << " to run\n";
+    std::cerr << "wallbench compare: resuming " << o.out << ": " << cases.size() - pending.size() << " case(s) finished, " << pending.size()
+              << " to run\n";
 
   for (const auto& p : plans)
-    std::cerr << "wallbench compare: " << p.name << " under " << p.selected.size() << " plugin(s) (" << join(p.selected, ", ")
-              << "), " << p.cases.size() << " case(s); output " << p.out_dir.string() << "\n";
+    std::cerr << "wallbench compare: " << p.name << " under " << p.selected.size() << " plugin(s) (" << join(p.selected, ", ") << "), "
+              << p.cases.size() << " case(s); output " << p.out_dir.string() << "\n";
   if (distributed)
-    std::cerr << "wallbench compare: " << cases.size() << " case(s) over " << world.size << " MPI ranks, one at a time each x "
-              << threads << " thread(s)\n";
+    std::cerr << "wallbench compare: " << cases.size() << " case(s) over " << world.size << " MPI ranks, one at a time each x " << threads
+              << " thread(s)\n";
   else
     std::cerr << "wallbench compare: " << cases.size() << " case(s), " << jobs << " at a time x " << threads << " thread(s)\n";
 
@@ -641,15 +665,18 @@ int run_compare(const Options& o, const MpiWorld& world) {
     StopSignalGuard guard;
     LocalProcessScheduler scheduler(exe, jobs);
     auto remote = distributed ? mpi_remote_slots() : nullptr;
-    const auto ran = scheduler.run(pending, [&](const CaseResult& r, std::size_t done, std::size_t total) {
-      write_case_record(r);  // idempotent: a remote rank has written it already
-      std::cerr << "wallbench compare: [" << done << "/" << total << "] " << r.spec.label();
-      if (study) std::cerr << " (" << r.spec.scenario << ")";
-      if (r.spec.level > 0) std::cerr << " dx=" << format_number(r.spec.dx, 4);
-      std::cerr << ": " << r.status << " in " << format_number(r.elapsed_s, 3) << " s";
-      if (r.status != "ok") std::cerr << " — " << r.note << " (log: " << (r.spec.out_dir / "log.txt").string() << ")";
-      std::cerr << "\n";
-    }, remote.get());
+    const auto ran = scheduler.run(
+        pending,
+        [&](const CaseResult& r, std::size_t done, std::size_t total) {
+          write_case_record(r);  // idempotent: a remote rank has written it already
+          std::cerr << "wallbench compare: [" << done << "/" << total << "] " << r.spec.label();
+          if (study) std::cerr << " (" << r.spec.scenario << ")";
+          if (r.spec.level > 0) std::cerr << " dx=" << format_number(r.spec.dx, 4);
+          std::cerr << ": " << r.status << " in " << format_number(r.elapsed_s, 3) << " s";
+          if (r.status != "ok") std::cerr << " — " << r.note << " (log: " << (r.spec.out_dir / "log.txt").string() << ")";
+          std::cerr << "\n";
+        },
+        remote.get());
     results = reused;
     for (std::size_t k = 0; k < ran.size(); ++k) results[pending_index[k]] = ran[k];
     stop_signal = g_stop_signal;
@@ -678,22 +705,25 @@ int run_compare(const Options& o, const MpiWorld& world) {
     for (const auto& r : mine)
       if (r.spec.level == 0) {
         base.push_back(r);
-        if (!r.finished()) ctx.interrupted.push_back(r.spec.label());
-        else ++finished;
+        if (!r.finished())
+          ctx.interrupted.push_back(r.spec.label());
+        else
+          ++finished;
       }
     base_count += base.size();
     md_all += (md_all.empty() ? "" : "\n") + write_comparison_tables(p.out_dir, ctx, base);
     if (!p.refine_dx.empty()) {
       std::vector<CaseResult> refined;
       for (const auto& r : mine) {
-        bool listed_dx = std::any_of(p.refine_dx.begin(), p.refine_dx.end(),
-                                     [&](double d) { return std::fabs(d - r.spec.dx) <= 1e-9 * d; });
+        bool listed_dx =
+            std::any_of(p.refine_dx.begin(), p.refine_dx.end(), [&](double d) { return std::fabs(d - r.spec.dx) <= 1e-9 * d; });
         if (listed_dx) refined.push_back(r);
       }
       refine_all += "\n" + write_refinement_tables(p.out_dir, ctx, refined);
     }
     combined.push_back({p.name, p.out_dir, base});
-    if (!o.baseline.empty()) checks = check_against_baseline(baseline, base, p.all_selected);
+    if (!o.baseline.empty())
+      checks = check_against_baseline(baseline, base, p.all_selected);
     else if (!o.junit.empty()) {
       for (auto c : status_only_checks(base)) {
         if (study) c.plugin = p.name + "." + c.plugin;
@@ -706,8 +736,8 @@ int run_compare(const Options& o, const MpiWorld& world) {
 
   if (stop_signal) {
     std::cout << md_all << study_md;
-    std::cerr << "wallbench compare: interrupted by signal " << stop_signal << "; tables hold the " << finished
-              << " finished case(s) of " << base_count << "\n";
+    std::cerr << "wallbench compare: interrupted by signal " << stop_signal << "; tables hold the " << finished << " finished case(s) of "
+              << base_count << "\n";
     return 130;
   }
 
@@ -745,8 +775,8 @@ int run_compare(const Options& o, const MpiWorld& world) {
 
 void register_compare_command(CLI::App& app, int& exit_code) {
   auto opts = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand(
-      "compare", "Run a scenario under several boundary plugins (one child process each) and tabulate the results");
+  CLI::App* cmd =
+      app.add_subcommand("compare", "Run a scenario under several boundary plugins (one child process each) and tabulate the results");
   cmd->add_option("scenario", opts->scenarios,
                   "Scenario JSON file(s), e.g. experiments/dam_break.json; several make a study: one folder each "
                   "and a combined ranking (ranking.md)");
@@ -764,8 +794,7 @@ void register_compare_command(CLI::App& app, int& exit_code) {
                   "Wall-clock limit per case in s (default: the scenario's compare.case_timeout_s, else 1800)");
   cmd->add_option("--baseline", opts->baseline, "Baseline JSON to check against; exit 1 when a plugin regresses");
   cmd->add_option("--junit", opts->junit, "Write a JUnit XML file, one test case per plugin x check");
-  cmd->add_option("--write-baseline", opts->write_baseline,
-                  "Write (or update) a baseline from this comparison's results");
+  cmd->add_option("--write-baseline", opts->write_baseline, "Write (or update) a baseline from this comparison's results");
   cmd->add_option("--refine", opts->refine,
                   "Resolution study over N spacings: the first N of the scenario's compare.refine list (m), "
                   "else dx, dx/2, dx/4, ... (also when --set resolution.dx=... is given)");

@@ -67,8 +67,7 @@ Bound Bounds::bound_for(const std::string& plugin, const std::string& key) const
   const std::string generic = family_generic_key(key);
   for (const std::string& who : {plugin, std::string("default")})
     for (const std::string& k : {key, generic})
-      if (!k.empty() && data_.contains(who) && data_.at(who).is_object() && data_.at(who).contains(k) &&
-          data_.at(who).at(k).is_number())
+      if (!k.empty() && data_.contains(who) && data_.at(who).is_object() && data_.at(who).contains(k) && data_.at(who).at(k).is_number())
         return {data_.at(who).at(k).get<double>(), who + (k == key ? "" : " " + k)};
   return {};
 }
@@ -112,8 +111,13 @@ json impact_scenario(const std::string& case_name, double x0, double y0, double 
           {"container", {{"type", "box"}, {"width", 2.0}, {"height", 1.5}, {"origin", {0.0, 0.0}}}},
           {"fluid", {{{"min", {x0, y0}}, {"max", {x1, y1}}, {"velocity", {vx, vy}}}}},
           {"resolution", {{"dx", kImpactDx}, {"h_over_dx", 1.3}}},
-          {"physics", {{"rho0", 1000.0}, {"gravity", {0.0, -kImpactGravity}}, {"kernel", "wendland_c2"},
-                       {"alpha", 0.1}, {"beta", 0.0}, {"hydrostatic_initial_density", false}}},
+          {"physics",
+           {{"rho0", 1000.0},
+            {"gravity", {0.0, -kImpactGravity}},
+            {"kernel", "wendland_c2"},
+            {"alpha", 0.1},
+            {"beta", 0.0},
+            {"hydrostatic_initial_density", false}}},
           {"time", {{"end", 0.6}, {"cfl", 0.25}, {"series_interval", 0.002}}},
           {"boundary", {{"name", "dynamic"}}}};
 }
@@ -133,7 +137,7 @@ json impact_case(const std::string& check) {
 }
 
 const std::vector<std::string>& check_names() {
-  static const std::vector<std::string> names = {"info", "hydrostatic", "impact_single", "impact_blob",
+  static const std::vector<std::string> names = {"info",          "hydrostatic",   "impact_single", "impact_blob",
                                                  "impact_corner", "energy_ledger", "resume"};
   return names;
 }
@@ -213,8 +217,8 @@ class Recorder {
     const bool open_finding = ctx_.bounds.flag_for(ctx_.plugin_name, "open_finding_" + key, false);
     const Bound b = ctx_.bounds.bound_for(ctx_.plugin_name, key);
     if (promises && !open_finding && b.found() && b.value != 0.0)
-      r_.problems.push_back(ctx_.plugin_name + " promises non-penetration, so its bound for " + key + " must be 0, not " +
-                            format(b.value) + " (bounds file; or record an open finding)");
+      r_.problems.push_back(ctx_.plugin_name + " promises non-penetration, so its bound for " + key + " must be 0, not " + format(b.value) +
+                            " (bounds file; or record an open finding)");
     if (promises && open_finding)
       r_.notes.push_back("OPEN FINDING: " + ctx_.plugin_name + " promises non-penetration but " + key + " is recorded at " +
                          format(b.value));
@@ -226,21 +230,19 @@ class Recorder {
   const CheckContext& ctx_;
 };
 
-std::string quote(const std::string& s) {
-  return s.find_first_of(" '\"$\\") == std::string::npos ? s : "'" + s + "'";
-}
+std::string quote(const std::string& s) { return s.find_first_of(" '\"$\\") == std::string::npos ? s : "'" + s + "'"; }
 
 // Runs `wallbench run` at one thread under the plugin (its folder first on the plugin path) as a
 // child process with a wall-clock limit; returns its result (summary.json read).
-CaseResult run_case_child(const CheckContext& ctx, const fs::path& scenario, const fs::path& out,
-                          const std::vector<std::string>& sets, const std::string& resume_from, std::string& command) {
+CaseResult run_case_child(const CheckContext& ctx, const fs::path& scenario, const fs::path& out, const std::vector<std::string>& sets,
+                          const std::string& resume_from, std::string& command) {
   CaseSpec spec;
   spec.boundary = ctx.plugin_name;
   spec.out_dir = out;
   spec.threads = 1;
   spec.timeout_s = ctx.case_timeout_s;
-  spec.run_args = {"run", scenario.string(), "--boundary", ctx.plugin_name, "--plugin-path",
-                   ctx.plugin_library.parent_path().string(), "--out", out.string(), "--no-vtk", "--quiet", "--threads", "1"};
+  spec.run_args = {"run",   scenario.string(), "--boundary", ctx.plugin_name, "--plugin-path", ctx.plugin_library.parent_path().string(),
+                   "--out", out.string(),      "--no-vtk",   "--quiet",       "--threads",     "1"};
   for (const auto& s : sets) {
     spec.run_args.push_back("--set");
     spec.run_args.push_back(s);
@@ -264,8 +266,8 @@ CaseResult run_case_child(const CheckContext& ctx, const fs::path& scenario, con
 // A run that did not end `ok` is a problem of the check (its figures would mean nothing).
 bool ran_ok(CheckResult& r, const CaseResult& c) {
   if (c.status == "ok") return true;
-  r.problems.push_back("the run ended '" + c.status + "'" + (c.note.empty() ? "" : ": " + c.note) + " (log: " +
-                       (c.spec.out_dir / "log.txt").string() + ")");
+  r.problems.push_back("the run ended '" + c.status + "'" + (c.note.empty() ? "" : ": " + c.note) +
+                       " (log: " + (c.spec.out_dir / "log.txt").string() + ")");
   return false;
 }
 
@@ -283,8 +285,8 @@ void check_info(CheckResult& r, const CheckContext& ctx) {
     if (!ok) r.problems.push_back(what);
   };
   require(info.name == ctx.plugin_name, "the library reports the name '" + info.name + "', expected '" + ctx.plugin_name + "'");
-  require(p->api_version() == WALLBENCH_PLUGIN_API_VERSION, "API version " + std::to_string(p->api_version()) + ", the host's is " +
-                                                                std::to_string(WALLBENCH_PLUGIN_API_VERSION));
+  require(p->api_version() == WALLBENCH_PLUGIN_API_VERSION,
+          "API version " + std::to_string(p->api_version()) + ", the host's is " + std::to_string(WALLBENCH_PLUGIN_API_VERSION));
   require(!info.version.empty(), "the plugin reports no version");
   require(!info.summary.empty(), "the plugin reports no summary line");
   require(info.reference.size() >= 20, "the plugin's reference is empty or not a citation: '" + info.reference + "'");
@@ -381,8 +383,8 @@ void check_impact(CheckResult& r, const CheckContext& ctx, const fs::path& dir) 
 // The dam break (settled first) to 0.6 s: the energy ledger closes, nothing escapes, and the fair
 // start holds (from release to 0.1 s the wall does at most what its settled standoff stores).
 void check_energy_ledger(CheckResult& r, const CheckContext& ctx, const fs::path& dir) {
-  const auto c = run_case_child(ctx, ctx.experiments_dir / "dam_break.json", dir / "out", {"resolution.dx=0.05", "time.end=0.6"}, "",
-                                r.command);
+  const auto c =
+      run_case_child(ctx, ctx.experiments_dir / "dam_break.json", dir / "out", {"resolution.dx=0.05", "time.end=0.6"}, "", r.command);
   if (!ran_ok(r, c)) return;
   const json& s = c.summary;
   Recorder rec(r, ctx);
@@ -426,8 +428,8 @@ void check_resume(CheckResult& r, const CheckContext& ctx, const fs::path& dir) 
     r.problems.push_back("could not copy the run folder: " + ec.message());
     return;
   }
-  const auto resumed = run_case_child(ctx, scenario, dir / "resumed", sets,
-                                      (dir / "resumed" / "checkpoints" / kept.filename()).string(), r.command);
+  const auto resumed =
+      run_case_child(ctx, scenario, dir / "resumed", sets, (dir / "resumed" / "checkpoints" / kept.filename()).string(), r.command);
   if (!ran_ok(r, resumed)) return;
   Recorder rec(r, ctx);
   const bool same_series = read_file(dir / "whole" / "series.csv") == read_file(dir / "resumed" / "series.csv");
@@ -454,12 +456,18 @@ CheckResult run_check(const std::string& check, const CheckContext& ctx) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   try {
-    if (check == "info") check_info(r, ctx);
-    else if (check == "hydrostatic") check_hydrostatic(r, ctx, dir);
-    else if (check.rfind("impact_", 0) == 0) check_impact(r, ctx, dir);
-    else if (check == "energy_ledger") check_energy_ledger(r, ctx, dir);
-    else if (check == "resume") check_resume(r, ctx, dir);
-    else r.problems.push_back("no check named '" + check + "'");
+    if (check == "info")
+      check_info(r, ctx);
+    else if (check == "hydrostatic")
+      check_hydrostatic(r, ctx, dir);
+    else if (check.rfind("impact_", 0) == 0)
+      check_impact(r, ctx, dir);
+    else if (check == "energy_ledger")
+      check_energy_ledger(r, ctx, dir);
+    else if (check == "resume")
+      check_resume(r, ctx, dir);
+    else
+      r.problems.push_back("no check named '" + check + "'");
   } catch (const std::exception& e) {
     r.problems.push_back(std::string("the check could not run: ") + e.what());
   }

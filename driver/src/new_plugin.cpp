@@ -22,7 +22,10 @@ std::string class_name(const std::string& name) {
   std::string out;
   bool upper = true;
   for (char c : name) {
-    if (c == '_') { upper = true; continue; }
+    if (c == '_') {
+      upper = true;
+      continue;
+    }
     out += upper ? static_cast<char>(std::toupper(static_cast<unsigned char>(c))) : c;
     upper = false;
   }
@@ -31,7 +34,8 @@ std::string class_name(const std::string& name) {
 
 std::string fill(std::string text, const std::string& name) {
   for (const auto& [key, value] : {std::pair<std::string, std::string>{"@PLUGIN_NAME@", name}, {"@PLUGIN_CLASS@", class_name(name)}})
-    for (std::size_t at = text.find(key); at != std::string::npos; at = text.find(key, at + value.size())) text.replace(at, key.size(), value);
+    for (std::size_t at = text.find(key); at != std::string::npos; at = text.find(key, at + value.size()))
+      text.replace(at, key.size(), value);
   return text;
 }
 
@@ -50,8 +54,10 @@ int new_plugin(const std::string& name, const std::string& dir_option) {
   if (templates.empty())
     throw InputError("new-plugin", "cannot find the plugin template (share/wallbench/templates/plugin beside the executable)",
                      "reinstall wallbench, or run the wallbench of a build tree");
-  const std::vector<std::pair<std::string, std::string>> files = {
-      {"CMakeLists.txt.in", "CMakeLists.txt"}, {"plugin.cpp.in", name + ".cpp"}, {"scenario.json.in", "scenario.json"}, {"README.md.in", "README.md"}};
+  const std::vector<std::pair<std::string, std::string>> files = {{"CMakeLists.txt.in", "CMakeLists.txt"},
+                                                                  {"plugin.cpp.in", name + ".cpp"},
+                                                                  {"scenario.json.in", "scenario.json"},
+                                                                  {"README.md.in", "README.md"}};
   fs::create_directories(dir);
   for (const auto& [from, to] : files) {
     std::ifstream in(templates / from);
@@ -61,9 +67,10 @@ int new_plugin(const std::string& name, const std::string& dir_option) {
     std::ofstream(dir / to) << fill(text.str(), name);
     std::printf("wrote %s\n", (dir / to).c_str());
   }
-  std::printf("next: cmake -S %s -B %s/build -DCMAKE_PREFIX_PATH=<wallbench prefix> && cmake --build %s/build\n"
-              "      wallbench check-plugin %s/build/libwallbench_%s.so\n",
-              dir.c_str(), dir.c_str(), dir.c_str(), dir.c_str(), name.c_str());
+  std::printf(
+      "next: cmake -S %s -B %s/build -DCMAKE_PREFIX_PATH=<wallbench prefix> && cmake --build %s/build\n"
+      "      wallbench check-plugin %s/build/libwallbench_%s.so\n",
+      dir.c_str(), dir.c_str(), dir.c_str(), dir.c_str(), name.c_str());
   return 0;
 }
 

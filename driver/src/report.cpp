@@ -22,7 +22,7 @@ struct Column {
   std::string header;   // markdown header (short)
   std::string pointer;  // JSON pointer into the row
   Kind kind;
-  std::string legend;   // definition and unit, for the markdown legend
+  std::string legend;  // definition and unit, for the markdown legend
   // A paired figure shown in the same markdown cell as "value / value2" (e.g. simulation / experiment);
   // the CSV has it as a column of its own, key2. Empty: a single figure.
   std::string pointer2 = {};
@@ -47,13 +47,20 @@ std::string format_cell(const nlohmann::json* v, Kind kind, bool full_precision)
     return fmt("%.9g", x);
   }
   switch (kind) {
-    case Kind::Int: return v->is_number_integer() ? std::to_string(v->get<long long>()) : fmt("%.0f", x);
-    case Kind::Rel: return x == 0.0 ? "0" : fmt("%+.2e", x);
-    case Kind::Err: return fmt("%.3f", x);
-    case Kind::Seconds: return x < 10 ? fmt("%.2f", x) : fmt("%.1f", x);
-    case Kind::Rate: return format_number(x, 3);
-    case Kind::MB: return fmt("%.0f", x);
-    case Kind::Text: break;
+    case Kind::Int:
+      return v->is_number_integer() ? std::to_string(v->get<long long>()) : fmt("%.0f", x);
+    case Kind::Rel:
+      return x == 0.0 ? "0" : fmt("%+.2e", x);
+    case Kind::Err:
+      return fmt("%.3f", x);
+    case Kind::Seconds:
+      return x < 10 ? fmt("%.2f", x) : fmt("%.1f", x);
+    case Kind::Rate:
+      return format_number(x, 3);
+    case Kind::MB:
+      return fmt("%.0f", x);
+    case Kind::Text:
+      break;
   }
   return fmt("%g", x);
 }
@@ -168,17 +175,15 @@ const std::vector<Column>& column_catalogue() {
       {"residual_height_rms_error_H", "height rms", "/validation/residual_height/rms_error_H", Kind::Err,
        "RMS of H_sim - H_M&M, H = η/(n²a) residual column height, vs τ = t√(g/a), M&M table 6 (1)"},
       // ---- hydrostatic tank: the field (interior fit) and, apart, the row next to the wall
-      {"hydrostatic_intercept_rel_error", "p intercept err", "/validation/hydrostatic_field/intercept_rel_error",
-       Kind::Rel,
+      {"hydrostatic_intercept_rel_error", "p intercept err", "/validation/hydrostatic_field/intercept_rel_error", Kind::Rel,
        "a/(ρ0 g η) - 1, a the intercept of p = a + b z fitted to the interior particles (more than 2h "
        "from every wall and from the free surface, in x_range), η the free-surface height, time-averaged "
        "after settle_time (1)"},
       {"hydrostatic_slope_rel_error", "p slope err", "/validation/hydrostatic_field/slope_rel_error", Kind::Rel,
        "-b/(ρ0 g) - 1 for the slope b of the same interior fit (1)"},
-      {"hydrostatic_wall_load_rel_error", "wall-load err", "/validation/hydrostatic_field/wall_load_rel_error",
-       Kind::Rel, "F·(-ĝ)/(M g) - 1: the walls' total force on the fluid along -g against the fluid's weight (1)"},
-      {"hydrostatic_near_wall_row_anomaly", "row-1 anomaly", "/validation/hydrostatic_field/near_wall_row_anomaly",
-       Kind::Rel,
+      {"hydrostatic_wall_load_rel_error", "wall-load err", "/validation/hydrostatic_field/wall_load_rel_error", Kind::Rel,
+       "F·(-ĝ)/(M g) - 1: the walls' total force on the fluid along -g against the fluid's weight (1)"},
+      {"hydrostatic_near_wall_row_anomaly", "row-1 anomaly", "/validation/hydrostatic_field/near_wall_row_anomaly", Kind::Rel,
        "p_row/(ρ0 g (η - z_row)) - 1 for the FIRST particle row next to the bottom wall only (within dx/2 of "
        "the lowest particle): the wall treatment's pressure in its contact row, not the field (the field is "
        "p intercept err and p slope err) (1)"},
@@ -198,12 +203,13 @@ std::vector<Column> probe_columns(const std::string& name) {
   const std::string at = "/validation/probes/" + name + "/";
   return {
       {"probe_" + name + "_rms_error_over_rhogH", name + " rms/ρgH", at + "rms_error_over_rhogH", Kind::Err,
-       "RMS of p/(ρgH) at probe " + name + " minus the experiment's, at the experiment's points T = t√(g/H) "
-       "in the impact window (1)"},
-      {"probe_" + name + "_first_peak_p_over_rhogH", name + " peak/ρgH sim / exp", at + "first_peak_p_over_rhogH",
-       Kind::Err,
-       "first pressure peak at probe " + name + ", p/(ρgH): the largest value within ΔT = 0.5 after the "
-       "arrival (first T with p/(ρgH) > 0.1), simulation / experiment (the same rule for both) (1)",
+       "RMS of p/(ρgH) at probe " + name +
+           " minus the experiment's, at the experiment's points T = t√(g/H) "
+           "in the impact window (1)"},
+      {"probe_" + name + "_first_peak_p_over_rhogH", name + " peak/ρgH sim / exp", at + "first_peak_p_over_rhogH", Kind::Err,
+       "first pressure peak at probe " + name +
+           ", p/(ρgH): the largest value within ΔT = 0.5 after the "
+           "arrival (first T with p/(ρgH) > 0.1), simulation / experiment (the same rule for both) (1)",
        at + "reference_first_peak_p_over_rhogH", "probe_" + name + "_reference_first_peak_p_over_rhogH"},
       {"probe_" + name + "_first_peak_T", name + " peak T sim / exp", at + "first_peak_T", Kind::Err,
        "T = t√(g/H) of that first peak, simulation / experiment (1)", at + "reference_first_peak_T",
@@ -225,8 +231,7 @@ std::vector<Column> columns(std::initializer_list<const char*> keys) {
 }
 
 // Appends the columns of `keys` that some row has a figure for.
-void add_present(std::vector<Column>& cols, const std::vector<nlohmann::json>& rows,
-                 std::initializer_list<const char*> keys) {
+void add_present(std::vector<Column>& cols, const std::vector<nlohmann::json>& rows, std::initializer_list<const char*> keys) {
   for (const auto& c : columns(keys))
     if (any_row_has(rows, c)) cols.push_back(c);
 }
@@ -253,16 +258,14 @@ std::vector<Column> comparison_columns(const std::vector<nlohmann::json>& rows, 
   cols.push_back(columns({"mass_rel"}).front());
   cols.push_back(columns({"energy_mech_rel"}).front());
   cols.push_back(columns({"energy_residual_rel"}).front());
-  add_present(cols, rows, {"energy_residual_max_rel", "wall_work_force_rel", "wall_work_constraint_rel",
-                           "early_wall_work_rel"});
+  add_present(cols, rows, {"energy_residual_max_rel", "wall_work_force_rel", "wall_work_constraint_rel", "early_wall_work_rel"});
   bool sym = symmetric;
   for (const auto& r : rows) sym = sym || (r.contains("symmetric") && r["symmetric"].is_boolean() && r["symmetric"].get<bool>());
   if (sym) cols.push_back(columns({"momentum_x_rel"}).front());
-  add_present(cols, rows, {"surge_front_rms_error_Z", "surge_front_max_error_Z", "surge_front_time_shift_T",
-                           "surge_front_rms_error_Z_shifted", "surge_front_slope_dZdT", "residual_height_rms_error_H",
-                           "hydrostatic_intercept_rel_error", "hydrostatic_slope_rel_error",
-                           "hydrostatic_wall_load_rel_error", "hydrostatic_near_wall_row_anomaly",
-                           "spurious_velocity"});
+  add_present(cols, rows,
+              {"surge_front_rms_error_Z", "surge_front_max_error_Z", "surge_front_time_shift_T", "surge_front_rms_error_Z_shifted",
+               "surge_front_slope_dZdT", "residual_height_rms_error_H", "hydrostatic_intercept_rel_error", "hydrostatic_slope_rel_error",
+               "hydrostatic_wall_load_rel_error", "hydrostatic_near_wall_row_anomaly", "spurious_velocity"});
   for (const auto& name : probe_names(rows))
     for (const auto& c : probe_columns(name))
       if (any_row_has(rows, c)) cols.push_back(c);
@@ -292,8 +295,8 @@ void insert_after_boundary(std::vector<Column>& cols, const std::vector<Column>&
   cols.insert(cols.begin() + 1, extra.begin(), extra.end());
 }
 
-void write_csv(const std::filesystem::path& file, const std::vector<Column>& cols,
-               const std::vector<nlohmann::json>& rows, const std::vector<std::string>& extra_keys) {
+void write_csv(const std::filesystem::path& file, const std::vector<Column>& cols, const std::vector<nlohmann::json>& rows,
+               const std::vector<std::string>& extra_keys) {
   std::ofstream out(file);
   bool first = true;
   for (const auto& c : cols) {
@@ -356,8 +359,10 @@ std::string context_line(const ComparisonContext& ctx) {
     s << ", sweeps:";
     for (const auto& x : ctx.sweeps) s << " `" << x << "`";
   }
-  if (ctx.ranks > 1) s << "; over " << ctx.ranks << " MPI ranks, one case at a time each, ";
-  else s << "; " << ctx.jobs << " case(s) at a time, ";
+  if (ctx.ranks > 1)
+    s << "; over " << ctx.ranks << " MPI ranks, one case at a time each, ";
+  else
+    s << "; " << ctx.jobs << " case(s) at a time, ";
   s << ctx.threads_per_case << " thread(s) each.\n";
   return s.str();
 }
@@ -393,11 +398,16 @@ nlohmann::json case_row(const CaseResult& r) {
   if (row.contains("status") && row["status"] != r.status) row["run_status"] = row["status"];
   row["boundary"] = r.spec.boundary;
   row["status"] = r.status;
-  row["driver"] = {
-      {"exit_code", r.exit_code}, {"signal", r.signal}, {"note", r.note},
-      {"log", (r.spec.out_dir / "log.txt").string()}, {"run_dir", r.spec.out_dir.string()},
-      {"elapsed_s", r.elapsed_s}, {"timeout_s", r.spec.timeout_s}, {"threads", r.spec.threads},
-      {"level", r.spec.level}, {"dx", r.spec.dx}};
+  row["driver"] = {{"exit_code", r.exit_code},
+                   {"signal", r.signal},
+                   {"note", r.note},
+                   {"log", (r.spec.out_dir / "log.txt").string()},
+                   {"run_dir", r.spec.out_dir.string()},
+                   {"elapsed_s", r.elapsed_s},
+                   {"timeout_s", r.spec.timeout_s},
+                   {"threads", r.spec.threads},
+                   {"level", r.spec.level},
+                   {"dx", r.spec.dx}};
   if (!r.spec.sweep.empty()) {
     nlohmann::json sweep = nlohmann::json::object();
     for (const auto& v : r.spec.sweep) sweep[v.key] = v.value;
@@ -434,8 +444,7 @@ std::string write_comparison_tables(const std::filesystem::path& dir, const Comp
     if (!notes) md << "\nNotes:\n\n";
     notes = true;
     md << "- " << (r["driver"].contains("label") ? r["driver"].value("label", "") : r.value("boundary", "")) << ": "
-       << r.value("status", "") << " — "
-       << r["driver"].value("note", "") << " (log: " << r["driver"].value("log", "") << ")\n";
+       << r.value("status", "") << " — " << r["driver"].value("note", "") << " (log: " << r["driver"].value("log", "") << ")\n";
   }
   if (!ctx.interrupted.empty()) {
     md << "\nInterrupted before finishing (no row):";
@@ -452,8 +461,7 @@ std::string write_comparison_tables(const std::filesystem::path& dir, const Comp
 // /driver/<key>. For quantities that should vanish as dx → 0 (the energy residual: time-integration
 // error, ~dt² ∝ dx² at fixed CFL; the mechanical-energy loss: artificial viscosity, ∝ h). Not for the
 // errors against experiment, which tend to a model bias rather than to zero.
-void add_observed_order(const nlohmann::json& coarse, nlohmann::json& fine, const std::string& pointer,
-                        const std::string& key) {
+void add_observed_order(const nlohmann::json& coarse, nlohmann::json& fine, const std::string& pointer, const std::string& key) {
   const auto* a = find_value(coarse, pointer);
   const auto* b = find_value(fine, pointer);
   const auto* da = find_value(coarse, "/driver/dx");
@@ -489,10 +497,10 @@ std::string write_refinement_tables(const std::filesystem::path& dir, const Comp
   for (const auto& c : columns({"outside_max", "energy_residual_rel", "order_energy_residual"})) cols.push_back(c);
   add_present(cols, rows, {"energy_residual_max_rel", "wall_work_force_rel", "wall_work_constraint_rel"});
   for (const auto& c : columns({"energy_mech_rel", "order_energy_mech"})) cols.push_back(c);
-  add_present(cols, rows, {"surge_front_rms_error_Z", "surge_front_time_shift_T", "surge_front_rms_error_Z_shifted",
-                           "residual_height_rms_error_H", "hydrostatic_intercept_rel_error",
-                           "hydrostatic_slope_rel_error", "hydrostatic_wall_load_rel_error",
-                           "hydrostatic_near_wall_row_anomaly"});
+  add_present(cols, rows,
+              {"surge_front_rms_error_Z", "surge_front_time_shift_T", "surge_front_rms_error_Z_shifted", "residual_height_rms_error_H",
+               "hydrostatic_intercept_rel_error", "hydrostatic_slope_rel_error", "hydrostatic_wall_load_rel_error",
+               "hydrostatic_near_wall_row_anomaly"});
   for (const auto& name : probe_names(rows))
     for (const auto& c : probe_columns(name))
       if (c.key == "probe_" + name + "_rms_error_over_rhogH" && any_row_has(rows, c)) cols.push_back(c);
@@ -501,7 +509,8 @@ std::string write_refinement_tables(const std::filesystem::path& dir, const Comp
   write_csv(dir / "refinement.csv", cols, rows, {"level", "exit_code", "log"});
   std::ofstream(dir / "refinement.json") << nlohmann::json(rows).dump(2) << "\n";
   std::ostringstream md;
-  md << "# Resolution study: " << ctx.scenario_name << "\n\n" << context_line(ctx)
+  md << "# Resolution study: " << ctx.scenario_name << "\n\n"
+     << context_line(ctx)
      << "\nEach plugin at every spacing (coarse to fine). Penetration counts are particles, so compare "
         "them with the particle count; a consistent treatment's energy residual and front error shrink "
         "as dx does.\n\n";
@@ -509,7 +518,6 @@ std::string write_refinement_tables(const std::filesystem::path& dir, const Comp
   std::ofstream(dir / "refinement.md") << md.str();
   return md.str();
 }
-
 
 // ---- the combined table of a study -------------------------------------------------------------------
 // Per scenario and metric every variant (plugin + sweep values) gets a rank, 1 = best (smallest),
@@ -633,7 +641,10 @@ std::string write_study_tables(const std::filesystem::path& dir, const std::vect
   for (std::size_t v = 0; v < n; ++v) {
     int k = 0;
     for (std::size_t m = 0; m < nm; ++m)
-      if (std::isfinite(metric_rank[v][m])) { overall[v] += metric_rank[v][m]; ++k; }
+      if (std::isfinite(metric_rank[v][m])) {
+        overall[v] += metric_rank[v][m];
+        ++k;
+      }
     overall[v] = k ? overall[v] / k : std::nan("");
   }
   std::vector<std::size_t> order(n);
@@ -658,14 +669,16 @@ std::string write_study_tables(const std::filesystem::path& dir, const std::vect
   std::ostringstream md, csv;
   md << "# Study: " << ns << " scenarios\n\n"
      << "Scenarios: ";
-  for (std::size_t s = 0; s < ns; ++s) md << (s ? ", " : "") << "`" << scenarios[s].name << "` (" << scenarios[s].dir.filename().string() << "/)";
+  for (std::size_t s = 0; s < ns; ++s)
+    md << (s ? ", " : "") << "`" << scenarios[s].name << "` (" << scenarios[s].dir.filename().string() << "/)";
   md << ". Each scenario's own table, legend and plots are in its folder; this table ranks the plugins across them.\n\n";
   md << "| place | boundary |";
   for (const auto& k : sweep_keys) md << " " << md_escape(k.second) << " |";
   for (std::size_t s = 0; s < ns; ++s) {
     md << " " << md_escape(scenarios[s].name) << " status |";
     for (std::size_t m = 0; m < nm; ++m)
-      md << " " << md_escape(scenarios[s].name) << " " << md_escape(m == nm - 1 && !val_name[s].empty() ? val_name[s] : metrics[m].header) << " |";
+      md << " " << md_escape(scenarios[s].name) << " " << md_escape(m == nm - 1 && !val_name[s].empty() ? val_name[s] : metrics[m].header)
+         << " |";
   }
   for (std::size_t m = 0; m < nm; ++m)
     if (scenarios_with[m]) md << " rank " << md_escape(metrics[m].header) << " |";

@@ -27,9 +27,7 @@ void on_stop_signal(int sig) { g_stop_signal = sig; }
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 std::vector<char*> make_argv(const std::string& exe, const std::vector<std::string>& args) {
   std::vector<char*> argv;
@@ -94,23 +92,23 @@ struct Running {
   pid_t pid;
   Clock::time_point start;
   bool timed_out = false;
-  bool stopping = false;              // SIGTERM sent (timeout or interrupt)
+  bool stopping = false;  // SIGTERM sent (timeout or interrupt)
   Clock::time_point term_sent;
 };
 
-constexpr double kGraceSeconds = 3.0;   // between SIGTERM and SIGKILL
+constexpr double kGraceSeconds = 3.0;  // between SIGTERM and SIGKILL
 
 // Turns the way a child ended into the row's status.
 void classify(CaseResult& r, int wstatus, bool timed_out) {
   const auto log = r.spec.out_dir / "log.txt";
   r.summary = read_summary(r.spec.out_dir);
-  const std::string run_status =
-      r.summary.is_object() && r.summary.contains("status") && r.summary["status"].is_string()
-          ? r.summary["status"].get<std::string>() : "";
+  const std::string run_status = r.summary.is_object() && r.summary.contains("status") && r.summary["status"].is_string()
+                                     ? r.summary["status"].get<std::string>()
+                                     : "";
   // The run's own explanation (e.g. "diverged at t = ...: density out of range") beats the log tail.
-  const std::string run_message =
-      r.summary.is_object() && r.summary.contains("message") && r.summary["message"].is_string()
-          ? r.summary["message"].get<std::string>() : "";
+  const std::string run_message = r.summary.is_object() && r.summary.contains("message") && r.summary["message"].is_string()
+                                      ? r.summary["message"].get<std::string>()
+                                      : "";
   auto why = [&]() { return run_message.empty() ? last_log_line(log) : run_message; };
   if (WIFSIGNALED(wstatus)) r.signal = WTERMSIG(wstatus);
   if (WIFEXITED(wstatus)) r.exit_code = WEXITSTATUS(wstatus);
@@ -187,8 +185,8 @@ StopSignalGuard::~StopSignalGuard() {
   sigaction(SIGTERM, &old_term_, nullptr);
 }
 
-std::vector<CaseResult> LocalProcessScheduler::run(const std::vector<CaseSpec>& cases, const ProgressFn& progress,
-                                                   RemoteSlots* remote, const std::function<void()>& tick) {
+std::vector<CaseResult> LocalProcessScheduler::run(const std::vector<CaseSpec>& cases, const ProgressFn& progress, RemoteSlots* remote,
+                                                   const std::function<void()>& tick) {
   // The children die with the driver, even a SIGKILLed one (`wallbench run` asks the kernel for
   // it when it sees this variable): a lost job leaves no orphan writing into the folder that
   // `compare --resume` picks up.
@@ -202,8 +200,7 @@ std::vector<CaseResult> LocalProcessScheduler::run(const std::vector<CaseSpec>& 
   // late; equal estimates keep their order.
   std::vector<std::size_t> order(cases.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return cases[a].estimate > cases[b].estimate; });
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cases[a].estimate > cases[b].estimate; });
   bool remote_interrupted = false;
   Clock::time_point stop_seen{};
 
@@ -259,7 +256,11 @@ std::vector<CaseResult> LocalProcessScheduler::run(const std::vector<CaseSpec>& 
     if (g_stop_signal) {
       // Stop everything: SIGTERM now, SIGKILL for whoever is left after the grace period.
       for (auto& [pid, job] : running) {
-        if (!job.stopping) { signal_job(job, SIGTERM); job.stopping = true; job.term_sent = Clock::now(); }
+        if (!job.stopping) {
+          signal_job(job, SIGTERM);
+          job.stopping = true;
+          job.term_sent = Clock::now();
+        }
       }
       next = cases.size();  // start nothing more; their results stay "interrupted"
       if (remote && !remote_interrupted) {
@@ -319,7 +320,11 @@ CapturedRun run_capture(const std::string& exe, const std::vector<std::string>& 
   CapturedRun out;
   int po[2], pe[2];
   if (pipe2(po, O_CLOEXEC) != 0) return out;
-  if (pipe2(pe, O_CLOEXEC) != 0) { close(po[0]); close(po[1]); return out; }
+  if (pipe2(pe, O_CLOEXEC) != 0) {
+    close(po[0]);
+    close(po[1]);
+    return out;
+  }
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
   posix_spawn_file_actions_addopen(&fa, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
@@ -359,7 +364,8 @@ CapturedRun run_capture(const std::string& exe, const std::vector<std::string>& 
       }
     }
   }
-  for (auto& f : fds) if (f.fd >= 0) close(f.fd);
+  for (auto& f : fds)
+    if (f.fd >= 0) close(f.fd);
   int wstatus = 0;
   while (::waitpid(pid, &wstatus, 0) < 0 && errno == EINTR) {}
   out.exit_code = WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : -1;

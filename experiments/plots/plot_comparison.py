@@ -656,8 +656,7 @@ def main():
     if not isinstance(rows, list):
         sys.stderr.write("plot_comparison.py: %s/comparison.json missing or unreadable\n" % args.dir)
         return 2
-    data_dirs = args.data + [os.path.join(EXPERIMENTS, "data"),
-                             os.path.join(EXPERIMENTS, "..", "..", "shared", "reference", "data")]
+    data_dirs = args.data + [os.path.join(EXPERIMENTS, "data")]
     cases = [Case(r) for r in rows if r.get("status") != "interrupted"]
     out = os.path.join(args.dir, "plots")
     os.makedirs(out, exist_ok=True)

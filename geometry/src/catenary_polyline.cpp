@@ -35,9 +35,7 @@ std::vector<Point2> catenary_polyline(const CatenaryWellShape& w, const Catenary
   const double l_max = std::min(w.scale * r.max_segment_over_scale, H / 200.0);
   auto point = [&](double x) { return Point2{x, w.height(x)}; };
   auto angle = [&](double x) { return std::atan(w.slope(x)); };
-  auto dm = [&](double a, double b) {
-    return (point(b) - point(a)).norm() / l_max + std::abs(angle(b) - angle(a)) / r.max_turn_rad;
-  };
+  auto dm = [&](double a, double b) { return (point(b) - point(a)).norm() / l_max + std::abs(angle(b) - angle(a)) / r.max_turn_rad; };
 
   // Dense monitor on [0, x_end] by adaptive bisection (depth-first, left to right).
   std::vector<Node> dense{{0.0, 0.0}};

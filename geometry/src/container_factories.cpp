@@ -51,8 +51,8 @@ ContainerPtr build_box(double width, double height, Point2 origin, double rotati
   std::vector<Point2> v;
   for (Point2 c : {Point2{0, 0}, Point2{width, 0}, Point2{width, height}, Point2{0, height}})
     v.push_back(origin + rotated(c, rotation_deg));
-  nlohmann::json d = {{"type", "box"}, {"width", width}, {"height", height},
-                      {"origin", {origin.x, origin.y}}, {"rotation_deg", rotation_deg}};
+  nlohmann::json d = {
+      {"type", "box"}, {"width", width}, {"height", height}, {"origin", {origin.x, origin.y}}, {"rotation_deg", rotation_deg}};
   return std::make_shared<PolylineContainer>(make_polyline(std::move(v), where), "box", std::move(d));
 }
 
@@ -82,11 +82,16 @@ ContainerPtr build_catenary_well(const CatenaryWellShape& w, const std::string& 
   if (!std::isfinite(w.half_width()) || !(w.half_width() > 0.0))
     throw InputError(where, "the well's half-width is not finite for these α, β, scale and truncation_height",
                      "use values of order 1 (the dissertation: α = β = 1, scale = 1 m)");
-  nlohmann::json d = {{"type", "catenary_well"}, {"alpha", w.alpha}, {"beta", w.beta}, {"n", w.n},
-                      {"scale", w.scale}, {"truncation_height", w.truncation_height}, {"center_x", w.center_x},
-                      {"bottom_y", w.bottom_y}, {"rotation_deg", w.rotation_deg}};
-  return std::make_shared<PolylineContainer>(make_polyline(catenary_polyline(w), where), "catenary_well",
-                                             std::move(d), w);
+  nlohmann::json d = {{"type", "catenary_well"},
+                      {"alpha", w.alpha},
+                      {"beta", w.beta},
+                      {"n", w.n},
+                      {"scale", w.scale},
+                      {"truncation_height", w.truncation_height},
+                      {"center_x", w.center_x},
+                      {"bottom_y", w.bottom_y},
+                      {"rotation_deg", w.rotation_deg}};
+  return std::make_shared<PolylineContainer>(make_polyline(catenary_polyline(w), where), "catenary_well", std::move(d), w);
 }
 
 }  // namespace detail

@@ -65,8 +65,7 @@ class Reader {
     if (!obj_.contains(key)) return fallback;
     const json& v = obj_.at(key);
     const double d = as_number(v, path(key), fix);
-    if (std::floor(d) != d || std::abs(d) > 1e9)
-      throw InputError(path(key), "must be an integer, got " + brief(v), fix);
+    if (std::floor(d) != d || std::abs(d) > 1e9) throw InputError(path(key), "must be an integer, got " + brief(v), fix);
     return static_cast<int>(d);
   }
   Point2 pair(const std::string& key, Point2 fallback, const std::string& fix) const {
@@ -87,8 +86,7 @@ class Reader {
     return v.get<double>();
   }
   static Point2 as_pair(const json& v, const std::string& where, const std::string& fix) {
-    if (!v.is_array() || v.size() != 2)
-      throw InputError(where, "must be a pair [x, y] of numbers, got " + brief(v), fix);
+    if (!v.is_array() || v.size() != 2) throw InputError(where, "must be a pair [x, y] of numbers, got " + brief(v), fix);
     return {as_number(v[0], where + "/0", fix), as_number(v[1], where + "/1", fix)};
   }
 
@@ -113,8 +111,8 @@ double in_range(double v, const std::string& where, double lo, double hi, const 
   if (open_lo && v <= lo) return v;  // a size <= 0: the builder refuses it ("must be a positive number")
   if ((open_lo ? v > lo : v >= lo) && v <= hi) return v;
   throw InputError(where,
-                   "must lie in " + std::string(open_lo ? "(" : "[") + shown(lo) + ", " + shown(hi) + "]" + (unit.empty() ? "" : " " + unit) + ", got " +
-                       shown(v),
+                   "must lie in " + std::string(open_lo ? "(" : "[") + shown(lo) + ", " + shown(hi) + "]" +
+                       (unit.empty() ? "" : " " + unit) + ", got " + shown(v),
                    fix);
 }
 
@@ -163,25 +161,22 @@ std::shared_ptr<const Container> Container::from_json(const json& spec, const st
   }
 
   // catenary_well (eq. 5.6)
-  const Reader r(spec, where, type,
-                 {"type", "alpha", "beta", "n", "scale", "truncation_height", "center_x", "bottom_y", "rotation_deg"});
+  const Reader r(spec, where, type, {"type", "alpha", "beta", "n", "scale", "truncation_height", "center_x", "bottom_y", "rotation_deg"});
   CatenaryWellShape w;
   // α and β scale the wall height (cosh(β u^{2n}) − 1)/α: beyond 10^±3 the well is a slit or a
   // plate, not a tank (the dissertation uses 1).
-  const auto ranged = [&](const std::string& key, double fallback, double lo, double hi, const std::string& unit,
-                          const std::string& fix, bool open_lo) {
-    return in_range(r.number(key, fallback, fix), r.path(key), lo, hi, unit, fix, open_lo);
-  };
+  const auto ranged = [&](const std::string& key, double fallback, double lo, double hi, const std::string& unit, const std::string& fix,
+                          bool open_lo) { return in_range(r.number(key, fallback, fix), r.path(key), lo, hi, unit, fix, open_lo); };
   w.alpha = ranged("alpha", w.alpha, 1e-3, 1e3, "", "set α of eq. 5.6 (the dissertation uses 1)", false);
   w.beta = ranged("beta", w.beta, 1e-3, 1e3, "", "set β of eq. 5.6 (the dissertation uses 1)", false);
   w.n = r.integer("n", w.n, "use an integer n ≥ 1 (4 for a rounded well, 36 for an almost-box)");
   w.scale = ranged("scale", w.scale, 0.0, kMaxLength, "m", "set the well's horizontal scale in metres", true);
-  w.truncation_height = ranged("truncation_height", w.truncation_height, 0.0, kMaxLength, "m",
-                               "set the lid height above the bottom in metres", true);
+  w.truncation_height =
+      ranged("truncation_height", w.truncation_height, 0.0, kMaxLength, "m", "set the lid height above the bottom in metres", true);
   w.center_x = ranged("center_x", w.center_x, -kMaxCoordinate, kMaxCoordinate, "m", "give the well axis x in metres", false);
   w.bottom_y = ranged("bottom_y", w.bottom_y, -kMaxCoordinate, kMaxCoordinate, "m", "give the bottom height in metres", false);
-  w.rotation_deg = ranged("rotation_deg", w.rotation_deg, -360.0, 360.0, "°",
-                          "give the rotation about (center_x, bottom_y) in degrees", false);
+  w.rotation_deg =
+      ranged("rotation_deg", w.rotation_deg, -360.0, 360.0, "°", "give the rotation about (center_x, bottom_y) in degrees", false);
   return detail::build_catenary_well(w, where);
 }
 

@@ -47,8 +47,8 @@ std::string first_crossing(const std::vector<Point2>& p) {
       if (i == 0 && j == m - 1) continue;  // adjacent through the closure
       const CSegment b(to_cgal(p[j]), to_cgal(p[(j + 1) % m]));
       if (CGAL::do_intersect(a, b))
-        return " (edge " + std::to_string(i) + "→" + std::to_string((i + 1) % m) + " meets edge " +
-               std::to_string(j) + "→" + std::to_string((j + 1) % m) + ")";
+        return " (edge " + std::to_string(i) + "→" + std::to_string((i + 1) % m) + " meets edge " + std::to_string(j) + "→" +
+               std::to_string((j + 1) % m) + ")";
     }
   }
   return "";

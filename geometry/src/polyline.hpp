@@ -17,7 +17,7 @@ struct Polyline {
   std::vector<double> s;       // arc length at vertex i; s[size()] = perimeter
   double perimeter = 0.0;
   double area = 0.0;
-  Point2 lo, hi;               // bounding box of the vertices
+  Point2 lo, hi;  // bounding box of the vertices
 
   int size() const { return static_cast<int>(v.size()); }
   int next(int i) const { return i + 1 == size() ? 0 : i + 1; }

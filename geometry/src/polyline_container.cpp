@@ -72,8 +72,8 @@ WallPoint PolylineContainer::closest_on_segment(Point2 p, int seg, Side side) co
 WallPoint PolylineContainer::closest(Point2 p) const {
   if (!usable(p)) {
     const Point2 n = pl_.normal[0];
-    const double d = std::isnan(p.x) || std::isnan(p.y) ? std::numeric_limits<double>::quiet_NaN()
-                                                          : -std::numeric_limits<double>::infinity();
+    const double d =
+        std::isnan(p.x) || std::isnan(p.y) ? std::numeric_limits<double>::quiet_NaN() : -std::numeric_limits<double>::infinity();
     return {pl_.v[0], n, {n.y, -n.x}, d, 0.0, 0};
   }
   const Side side = locator_.classify(p);
@@ -92,9 +92,7 @@ std::vector<WallSample> PolylineContainer::sample_by_arc_length(double spacing, 
   return detail::sample_by_arc_length(pl_, spacing, corner_angle_deg);
 }
 
-std::vector<WallSample> PolylineContainer::sample_by_equal_dx(double dx) const {
-  return detail::sample_by_equal_dx(pl_, dx);
-}
+std::vector<WallSample> PolylineContainer::sample_by_equal_dx(double dx) const { return detail::sample_by_equal_dx(pl_, dx); }
 
 std::shared_ptr<const Container> PolylineContainer::offset(double d) const {
   const std::string where = "Container::offset(" + std::to_string(d) + ") of a " + kind_;

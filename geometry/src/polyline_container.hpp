@@ -12,8 +12,7 @@ namespace wallbench::geometry::detail {
 
 class PolylineContainer final : public Container {
  public:
-  PolylineContainer(Polyline polyline, std::string kind, nlohmann::json description,
-                    std::optional<CatenaryWellShape> shape = std::nullopt);
+  PolylineContainer(Polyline polyline, std::string kind, nlohmann::json description, std::optional<CatenaryWellShape> shape = std::nullopt);
 
   bool inside(Point2 p) const override;
   double signed_distance(Point2 p) const override;

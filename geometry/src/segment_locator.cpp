@@ -33,9 +33,9 @@ int winding_step(const CPoint& a, const CPoint& b, const CPoint& p, bool& on_bou
     return 0;
   }
   if (a.y() <= p.y()) {
-    if (b.y() > p.y() && o == CGAL::LEFT_TURN) return +1;   // upward, crossing right of p
+    if (b.y() > p.y() && o == CGAL::LEFT_TURN) return +1;  // upward, crossing right of p
   } else if (b.y() <= p.y() && o == CGAL::RIGHT_TURN) {
-    return -1;                                              // downward, crossing right of p
+    return -1;  // downward, crossing right of p
   }
   return 0;
 }
@@ -74,9 +74,12 @@ SegmentLocator::~SegmentLocator() = default;
 
 Side SegmentLocator::classify_brute_force(Point2 p) const {
   switch (impl_->polygon.bounded_side(to_cgal(p))) {
-    case CGAL::ON_BOUNDED_SIDE: return Side::inside;
-    case CGAL::ON_BOUNDARY: return Side::boundary;
-    default: return Side::outside;
+    case CGAL::ON_BOUNDED_SIDE:
+      return Side::inside;
+    case CGAL::ON_BOUNDARY:
+      return Side::boundary;
+    default:
+      return Side::outside;
   }
 }
 
@@ -88,8 +91,7 @@ Side SegmentLocator::classify(Point2 p) const {
   // Every segment the half-open rule counts, and every segment holding p, touches the closed ray.
   std::vector<Tree::Primitive_id> hits;
   hits.reserve(8);
-  d.tree->all_intersected_primitives(Ray3(Point3(p.x, p.y, 0.0), Kernel::Vector_3(1.0, 0.0, 0.0)),
-                                     std::back_inserter(hits));
+  d.tree->all_intersected_primitives(Ray3(Point3(p.x, p.y, 0.0), Kernel::Vector_3(1.0, 0.0, 0.0)), std::back_inserter(hits));
   int winding = 0;
   bool on_boundary = false;
   for (const auto& id : hits) {

@@ -24,7 +24,7 @@ class SegmentLocator {
   SegmentLocator(const SegmentLocator&) = delete;
   SegmentLocator& operator=(const SegmentLocator&) = delete;
 
-  Side classify(Point2 p) const;       // exact
+  Side classify(Point2 p) const;        // exact
   int nearest_segment(Point2 p) const;  // index of a segment at minimal distance
 
   // The O(n) reference answers (used for small polylines and by the tests' cross-checks).

@@ -28,9 +28,7 @@ Point2 bisector(const Polyline& pl, int vertex) {
   return sum.norm() > 1e-9 ? normalized(sum) : pl.normal[vertex];
 }
 
-WallSample make_sample(Point2 point, Point2 normal, double arc) {
-  return {point, normal, {normal.y, -normal.x}, arc, 0.0, 0.0};
-}
+WallSample make_sample(Point2 point, Point2 normal, double arc) { return {point, normal, {normal.y, -normal.x}, arc, 0.0, 0.0}; }
 
 // Spacing along the curve between consecutive samples (sorted by arc length; the curve is closed).
 void fill_spacings(std::vector<WallSample>& out, double perimeter) {
@@ -145,9 +143,9 @@ std::vector<WallSample> sample_by_equal_dx(const Polyline& pl, double dx) {
   std::sort(out.begin(), out.end(), [](const WallSample& a, const WallSample& b) { return a.arc_length < b.arc_length; });
   // A vertex is found by both of its edges: keep one.
   const double tol = 1e-12 * pl.perimeter;
-  out.erase(std::unique(out.begin(), out.end(),
-                        [&](const WallSample& a, const WallSample& b) { return (a.point - b.point).norm() <= tol; }),
-            out.end());
+  out.erase(
+      std::unique(out.begin(), out.end(), [&](const WallSample& a, const WallSample& b) { return (a.point - b.point).norm() <= tol; }),
+      out.end());
   if (out.size() > 1 && (out.front().point - out.back().point).norm() <= tol) out.pop_back();
   fill_spacings(out, pl.perimeter);
   return out;

@@ -62,15 +62,15 @@ namespace wallbench::plugins {
 
 // The kernel-weighted sums of eq. 22 and 27 over the fluid neighbours of one wall particle.
 struct AdamiSums {
-  double w = 0.0;                 // Σ W_wf
-  double pw = 0.0;                // Σ p_f W_wf
-  double rho_rx = 0.0, rho_ry = 0.0;   // Σ ρ_f r_wf W_wf
-  double vx = 0.0, vy = 0.0;      // Σ v_f W_wf
+  double w = 0.0;                     // Σ W_wf
+  double pw = 0.0;                    // Σ p_f W_wf
+  double rho_rx = 0.0, rho_ry = 0.0;  // Σ ρ_f r_wf W_wf
+  double vx = 0.0, vy = 0.0;          // Σ v_f W_wf
 };
 
 struct AdamiWallState {
-  double p, rho, c;     // pressure (eq. 27), density (eq. 28), sound speed c(ρ)
-  double vx, vy;        // ṽ_w (eq. 22)
+  double p, rho, c;  // pressure (eq. 27), density (eq. 28), sound speed c(ρ)
+  double vx, vy;     // ṽ_w (eq. 22)
 };
 
 // Eq. 22, 27, 28 for a fixed wall (a_w = 0) from the sums; no neighbours: p = χ, ρ = ρ0, ṽ = 0.

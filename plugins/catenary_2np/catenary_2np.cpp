@@ -37,8 +37,9 @@ PluginInfo Catenary2nP::info() {
           "(Gamma(y) = (beta/y) F(y/h), beta = 0.02 c^2)",
           {{"alpha", 1.0, "1", "alpha of eq. 5.6 for the well fitted to a non-2nP container (dissertation: 1)"},
            {"beta", 1.0, "1", "beta of eq. 5.6 for the fitted well (dissertation: 1)"},
-           {"n", 36, "1", "n of eq. 5.6 for the fitted well (dissertation: 36 approximates a box); raised (x1.5 steps, reported as "
-                           "n_used) while the fitted well would cut through the initial fluid"},
+           {"n", 36, "1",
+            "n of eq. 5.6 for the fitted well (dissertation: 36 approximates a box); raised (x1.5 steps, reported as "
+            "n_used) while the fitted well would cut through the initial fluid"},
            {"delta", 1.0, "dx", "Delta of eq. 5.13: arc spacing of the wall markers"},
            {"refill", "mirrored", "-",
             "marker recurrence: mirrored (eq. 5.13 from xi_1 = left end to the axis, mirrored; gaps <= Delta), "
@@ -52,11 +53,17 @@ PluginInfo Catenary2nP::info() {
 }
 
 Catenary2nP::Catenary2nP(const ParameterSet& p)
-    : alpha_(p.number_in("alpha", 1e-6, 1e6)), beta_(p.number_in("beta", 1e-6, 1e6)), n_(p.integer("n")),
-      delta_(p.number_in("delta", 0.05, 10.0)), refill_(p.choice("refill", {"mirrored", "published", "exact"})),
-      strength_(p.number_in("strength", 0.0, 1e6)), mass_factor_(p.number_in("mass_factor", 0.0, 1.0)),
-      offset_(p.number_in("offset", 0.0, 2.0)), restitution_(p.number_in("restitution", 0.0, 1.0)),
-      min_depth_(p.number_in("min_depth", 1e-9, 0.5)), force_cfl_(p.number_in("force_cfl", 1e-3, 1.0)) {
+    : alpha_(p.number_in("alpha", 1e-6, 1e6)),
+      beta_(p.number_in("beta", 1e-6, 1e6)),
+      n_(p.integer("n")),
+      delta_(p.number_in("delta", 0.05, 10.0)),
+      refill_(p.choice("refill", {"mirrored", "published", "exact"})),
+      strength_(p.number_in("strength", 0.0, 1e6)),
+      mass_factor_(p.number_in("mass_factor", 0.0, 1.0)),
+      offset_(p.number_in("offset", 0.0, 2.0)),
+      restitution_(p.number_in("restitution", 0.0, 1.0)),
+      min_depth_(p.number_in("min_depth", 1e-9, 0.5)),
+      force_cfl_(p.number_in("force_cfl", 1e-3, 1.0)) {
   if (n_ < 1 || n_ > 200)
     throw InputError(p.where() + "/n", "must be an integer between 1 and 200, got " + std::to_string(n_),
                      "use 36 (an almost-box well) or 4 (a rounded well), as the dissertation does");
@@ -101,17 +108,22 @@ void Catenary2nP::setup(const SetupContext& ctx, WallParticles& wall) {
       shape_ = cw::fit_well_in_frame(hull, frame, alpha_, beta_, n_used_);
       outside = outside_count(shape_);
     }
-    setup_facts_["fit_frame"] = symmetric ? "axis along gravity (container mirror-symmetric about it)"
-                                          : "minimum-area bounding rectangle";
+    setup_facts_["fit_frame"] = symmetric ? "axis along gravity (container mirror-symmetric about it)" : "minimum-area bounding rectangle";
     const std::string where = "<plugin catenary_2np>: /container";
     const std::string fix = "use a 2nP-well container (type catenary_well), or another plugin (e.g. dynamic)";
-    auto fmt = [](double v) { char b[32]; std::snprintf(b, sizeof b, "%.3g", v); return std::string(b); };
+    auto fmt = [](double v) {
+      char b[32];
+      std::snprintf(b, sizeof b, "%.3g", v);
+      return std::string(b);
+    };
     auto at = [&](geometry::Point2 p) { return "(" + fmt(p.x) + ", " + fmt(p.y) + ")"; };
     const std::string which = "the fitted 2nP well (n = " + std::to_string(n_used_) + ", rotation " + fmt(shape_.rotation_deg) + "°)";
     // 1. It must hold the initial fluid (else the constraint hurls the particles outside it inward).
     if (outside > 0)
-      throw UnsupportedContainer(where, which + " leaves " + std::to_string(outside) + " of the " + std::to_string(ctx.fluid.size()) +
-                                 " initial fluid particles outside it even at the largest n", fix);
+      throw UnsupportedContainer(where,
+                                 which + " leaves " + std::to_string(outside) + " of the " + std::to_string(ctx.fluid.size()) +
+                                     " initial fluid particles outside it even at the largest n",
+                                 fix);
     // 2. It must lie inside the container, so that no particle is ever held by the fitted curve
     //    outside the real wall: no point of the well's curve outside the container, and no vertex of
     //    the container strictly inside the well (a step or a corner reaching into it between the
@@ -122,22 +134,32 @@ void Catenary2nP::setup(const SetupContext& ctx, WallParticles& wall) {
     geometry::Point2 worst_at{};
     for (const auto& v : wp->vertices()) {
       const double d = ctx.container.signed_distance(v);
-      if (d < worst) { worst = d; worst_at = v; }
+      if (d < worst) {
+        worst = d;
+        worst_at = v;
+      }
     }
     if (worst < -tol)
-      throw UnsupportedContainer(where, which + " reaches " + fmt(-worst) + " m outside the container at " + at(worst_at) +
-                                 " (a 2nP well of the container's width and depth does not fit in it)", fix);
+      throw UnsupportedContainer(where,
+                                 which + " reaches " + fmt(-worst) + " m outside the container at " + at(worst_at) +
+                                     " (a 2nP well of the container's width and depth does not fit in it)",
+                                 fix);
     double deepest = 0.0;
     geometry::Point2 deepest_at{};
     for (const auto& v : verts) {
       const geometry::Point2 l = shape_.to_local(v);
       if (!cw::inside_local(shape_, l, shape_.half_width())) continue;
       const double d = wp->signed_distance(v);
-      if (d > deepest) { deepest = d; deepest_at = v; }
+      if (d > deepest) {
+        deepest = d;
+        deepest_at = v;
+      }
     }
     if (deepest > tol)
-      throw UnsupportedContainer(where, "the container's wall reaches " + fmt(deepest) + " m into " + which + " at " +
-                                 at(deepest_at) + " (a re-entrant corner or step inside the well)", fix);
+      throw UnsupportedContainer(where,
+                                 "the container's wall reaches " + fmt(deepest) + " m into " + which + " at " + at(deepest_at) +
+                                     " (a re-entrant corner or step inside the well)",
+                                 fix);
     // How far the container's wall is from the fitted curve at most (the corners the well rounds off).
     double gap = 0.0;
     for (const auto& v : verts) gap = std::max(gap, std::abs(wp->signed_distance(v)));
@@ -176,8 +198,10 @@ void Catenary2nP::setup(const SetupContext& ctx, WallParticles& wall) {
   // Facts for the summary: the gaps each recurrence variant leaves (Euclidean, in units of Δ).
   nlohmann::json gaps = nlohmann::json::object();
   for (const char* v : {"mirrored", "published", "exact"}) gaps[v] = cw::max_gap(shape_, cw::refill(shape_, spacing, v)) / spacing;
-  setup_facts_.update(nlohmann::json{{"markers_curve", xi.size()}, {"markers_lid", lid_segments - 1}, {"max_gap_over_delta", gaps},
-                  {"lid_spacing_over_delta", 2.0 * half_width_ / lid_segments / spacing}});
+  setup_facts_.update(nlohmann::json{{"markers_curve", xi.size()},
+                                     {"markers_lid", lid_segments - 1},
+                                     {"max_gap_over_delta", gaps},
+                                     {"lid_spacing_over_delta", 2.0 * half_width_ / lid_segments / spacing}});
 
   if (approximated_) {
     // How well the fitted well matches the container: its vertices inside the container, and the
@@ -225,7 +249,9 @@ void Catenary2nP::add_wall_terms(const StepContext&, const FluidParticles& fluid
     // The distance function is 1-Lipschitz: d(p) ≥ d(p_last) − |p − p_last|.
     if (last_d_[k] != kUnknown && last_d_[k] - std::hypot(p.x - last_x_[k], p.y - last_y_[k]) >= range_) continue;
     const Hit hit = nearest(p);
-    last_d_[k] = hit.distance; last_x_[k] = p.x; last_y_[k] = p.y;
+    last_d_[k] = hit.distance;
+    last_x_[k] = p.x;
+    last_y_[k] = p.y;
     itmax = std::max(itmax, hit.iterations);
     if (!hit.inside) continue;
     const double a = wall_acceleration(hit.distance, fluid.c[i]);
@@ -283,15 +309,22 @@ void Catenary2nP::constrain(const StepContext& ctx, FluidParticles& fluid) {
       hit = nearest(p);
     }
     if (!corrected) {
-      last_d_[k] = hit.distance; last_x_[k] = p.x; last_y_[k] = p.y;
+      last_d_[k] = hit.distance;
+      last_x_[k] = p.x;
+      last_y_[k] = p.y;
       continue;
     }
     if (!hit.inside) ++unresolved_;
     ++corrections_;
     const double m = fluid.mass[i];
     energy_changed_ += m * (0.5 * (v.dot(v) - v0.dot(v0)) - (gx * (p.x - p0.x) + gy * (p.y - p0.y)));
-    fluid.x[i] = p.x; fluid.y[i] = p.y; fluid.vx[i] = v.x; fluid.vy[i] = v.y;
-    last_d_[k] = hit.distance; last_x_[k] = p.x; last_y_[k] = p.y;
+    fluid.x[i] = p.x;
+    fluid.y[i] = p.y;
+    fluid.vx[i] = v.x;
+    fluid.vy[i] = v.y;
+    last_d_[k] = hit.distance;
+    last_x_[k] = p.x;
+    last_y_[k] = p.y;
     accel_after = std::max(accel_after, wall_acceleration(hit.distance, fluid.c[i]));
   }
   accel_after_constraint_ = accel_after;
@@ -307,9 +340,14 @@ double Catenary2nP::max_time_step(const StepContext&, const FluidParticles&) con
 }
 
 nlohmann::json Catenary2nP::save_state() const {
-  return {{"corrections", corrections_}, {"corrections_lid", corrections_lid_}, {"container_pushes", container_pushes_},
-          {"unresolved", unresolved_}, {"energy_changed", energy_changed_}, {"max_depth", max_depth_},
-          {"max_wall_accel", max_wall_accel_}, {"accel_after_constraint", accel_after_constraint_},
+  return {{"corrections", corrections_},
+          {"corrections_lid", corrections_lid_},
+          {"container_pushes", container_pushes_},
+          {"unresolved", unresolved_},
+          {"energy_changed", energy_changed_},
+          {"max_depth", max_depth_},
+          {"max_wall_accel", max_wall_accel_},
+          {"accel_after_constraint", accel_after_constraint_},
           {"newton_max_iterations", newton_max_iterations_}};
 }
 
@@ -328,9 +366,15 @@ void Catenary2nP::load_state(const nlohmann::json& s) {
 }
 
 nlohmann::json Catenary2nP::run_summary() const {
-  nlohmann::json shape = {{"alpha", shape_.alpha}, {"beta", shape_.beta}, {"n", shape_.n}, {"scale", shape_.scale},
-                          {"truncation_height", shape_.truncation_height}, {"center_x", shape_.center_x},
-                          {"bottom_y", shape_.bottom_y}, {"rotation_deg", shape_.rotation_deg}, {"half_width", half_width_}};
+  nlohmann::json shape = {{"alpha", shape_.alpha},
+                          {"beta", shape_.beta},
+                          {"n", shape_.n},
+                          {"scale", shape_.scale},
+                          {"truncation_height", shape_.truncation_height},
+                          {"center_x", shape_.center_x},
+                          {"bottom_y", shape_.bottom_y},
+                          {"rotation_deg", shape_.rotation_deg},
+                          {"half_width", half_width_}};
   nlohmann::json j = {{"approximated_container", approximated_},
                       {"container_kind", container_kind_},
                       {"refill", refill_},

@@ -151,8 +151,8 @@ class Catenary2nP final : public BoundaryTreatment {
   bool approximated() const { return approximated_; }
 
  private:
-  static constexpr int kMaxFittedN = 5000;   // cap on the raised n of a fitted well
-  int n_used_ = 0;                           // n actually used for a fitted well (>= n_)
+  static constexpr int kMaxFittedN = 5000;  // cap on the raised n of a fitted well
+  int n_used_ = 0;                          // n actually used for a fitted well (>= n_)
   std::int64_t initial_outside_at_requested_n_ = 0;
   struct Hit;  // nearest wall point in world terms
   Hit nearest(geometry::Point2 p) const;
@@ -168,7 +168,7 @@ class Catenary2nP final : public BoundaryTreatment {
 
   // geometry
   geometry::CatenaryWellShape shape_;
-  geometry::ContainerPtr well_;   // polyline of shape_ (initial guesses for the Newton projection)
+  geometry::ContainerPtr well_;  // polyline of shape_ (initial guesses for the Newton projection)
   bool approximated_ = false;
   std::string container_kind_;
   double half_width_ = 0.0;

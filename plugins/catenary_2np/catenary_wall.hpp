@@ -38,12 +38,12 @@ inline double curvature_term(const CatenaryWellShape& w, double x) {
 enum class Part { curve, lid };
 
 struct Nearest {
-  Point2 point;      // closest wall point, local frame
-  Point2 normal;     // inward unit normal there, local frame (Frenet normal on the curve, (0,−1) on the lid)
-  double distance;   // signed: > 0 strictly inside the well, ≤ 0 on or outside the wall
+  Point2 point;     // closest wall point, local frame
+  Point2 normal;    // inward unit normal there, local frame (Frenet normal on the curve, (0,−1) on the lid)
+  double distance;  // signed: > 0 strictly inside the well, ≤ 0 on or outside the wall
   Part part;
-  bool inside;       // analytic strict inside test
-  int iterations;    // Newton/bisection iterations of the curve projection
+  bool inside;     // analytic strict inside test
+  int iterations;  // Newton/bisection iterations of the curve projection
 };
 
 // Strict analytic inside test (a point ON the wall is outside, as the core counts it).
@@ -74,20 +74,28 @@ inline double project_on_curve(const CatenaryWellShape& w, Point2 p, double x0, 
   while (!(flo <= 0.0 && fhi >= 0.0) && it < 200) {
     ++it;
     if (flo > 0.0) {  // root to the left of lo
-      hi = lo; fhi = flo;
+      hi = lo;
+      fhi = flo;
       if (lo <= -half_width) break;
       lo = std::max(-half_width, lo - eps);
       flo = phi(lo);
-    } else {          // fhi < 0: root to the right of hi
-      lo = hi; flo = fhi;
+    } else {  // fhi < 0: root to the right of hi
+      lo = hi;
+      flo = fhi;
       if (hi >= half_width) break;
       hi = std::min(half_width, hi + eps);
       fhi = phi(hi);
     }
     eps *= 2.0;
   }
-  if (flo > 0.0) { if (iterations) *iterations = it; return -half_width; }  // the minimum is the left end
-  if (fhi < 0.0) { if (iterations) *iterations = it; return half_width; }   // the right end
+  if (flo > 0.0) {
+    if (iterations) *iterations = it;
+    return -half_width;
+  }  // the minimum is the left end
+  if (fhi < 0.0) {
+    if (iterations) *iterations = it;
+    return half_width;
+  }  // the right end
   // rtsafe: Newton inside the bracket, bisection when Newton leaves it or converges slowly.
   double x = (std::abs(flo) < std::abs(fhi)) ? lo : hi;
   if (x0 > lo && x0 < hi) x = x0;
@@ -97,9 +105,11 @@ inline double project_on_curve(const CatenaryWellShape& w, Point2 p, double x0, 
     const double fx = (x - p.x) + s * (f - p.y);
     const double dfx = 1.0 + s * s + curvature_term(w, x) * (f - p.y);
     if (fx == 0.0) break;
-    if (fx < 0.0) lo = x; else hi = x;
-    const bool newton_ok = dfx > 0.0 && ((x - hi) * dfx - fx) * ((x - lo) * dfx - fx) < 0.0 &&
-                           std::abs(2.0 * fx) <= std::abs(dx_old * dfx);
+    if (fx < 0.0)
+      lo = x;
+    else
+      hi = x;
+    const bool newton_ok = dfx > 0.0 && ((x - hi) * dfx - fx) * ((x - lo) * dfx - fx) < 0.0 && std::abs(2.0 * fx) <= std::abs(dx_old * dfx);
     dx_old = dx;
     if (newton_ok) {
       dx = fx / dfx;
@@ -140,15 +150,19 @@ inline Nearest nearest_local(const CatenaryWellShape& w, Point2 p, double x0_gue
   }
   const Point2 c{xc, w.height(xc)};
   const Point2 nc = w.normal_local(xc);  // eq. 5.15 (inward: up at the bottom)
-  const double dc = (p - c).norm();  // the lid (y = H, |x| ≤ w, inward normal (0, −1)) is at dl
+  const double dc = (p - c).norm();      // the lid (y = H, |x| ≤ w, inward normal (0, −1)) is at dl
   Nearest r;
   r.inside = in;
   r.iterations = it;
   if (dc <= dl) {
-    r.point = c; r.normal = nc; r.part = Part::curve;
+    r.point = c;
+    r.normal = nc;
+    r.part = Part::curve;
     r.distance = in ? dc : -dc;
   } else {
-    r.point = l; r.normal = {0.0, -1.0}; r.part = Part::lid;
+    r.point = l;
+    r.normal = {0.0, -1.0};
+    r.part = Part::lid;
     r.distance = in ? dl : -dl;
   }
   return r;
@@ -185,8 +199,7 @@ inline std::vector<double> refill(const CatenaryWellShape& w, double delta, cons
 // Largest Euclidean gap between consecutive markers on the curve (local x list).
 inline double max_gap(const CatenaryWellShape& w, const std::vector<double>& xi) {
   double g = 0.0;
-  for (std::size_t k = 1; k < xi.size(); ++k)
-    g = std::max(g, std::hypot(xi[k] - xi[k - 1], w.height(xi[k]) - w.height(xi[k - 1])));
+  for (std::size_t k = 1; k < xi.size(); ++k) g = std::max(g, std::hypot(xi[k] - xi[k - 1], w.height(xi[k]) - w.height(xi[k - 1])));
   return g;
 }
 
@@ -231,7 +244,11 @@ inline bool mirror_symmetric_along(const std::vector<Point2>& poly, double angle
   auto local = [&](Point2 p) { return Point2{c * p.x + s * p.y, -s * p.x + c * p.y}; };
   std::vector<Point2> l;
   double x0 = 1e300, x1 = -1e300;
-  for (const auto& p : poly) { l.push_back(local(p)); x0 = std::min(x0, l.back().x); x1 = std::max(x1, l.back().x); }
+  for (const auto& p : poly) {
+    l.push_back(local(p));
+    x0 = std::min(x0, l.back().x);
+    x1 = std::max(x1, l.back().x);
+  }
   const double axis = 0.5 * (x0 + x1);
   auto dist_to_poly = [&](Point2 q) {
     double best = 1e300;
@@ -259,10 +276,16 @@ inline double min_area_rectangle_angle(const std::vector<Point2>& hull, Point2 g
     double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
     for (const auto& p : hull) {
       const double lx = c * p.x + s * p.y, ly = -s * p.x + c * p.y;
-      x0 = std::min(x0, lx); x1 = std::max(x1, lx); y0 = std::min(y0, ly); y1 = std::max(y1, ly);
+      x0 = std::min(x0, lx);
+      x1 = std::max(x1, lx);
+      y0 = std::min(y0, ly);
+      y1 = std::max(y1, ly);
     }
     const double area = (x1 - x0) * (y1 - y0);
-    if (area < best_area * (1.0 - 1e-12)) { best_area = area; best_angle = a; }
+    if (area < best_area * (1.0 - 1e-12)) {
+      best_area = area;
+      best_angle = a;
+    }
   }
   const double gm = std::max(gravity.norm(), 1e-300);
   const Point2 up = gravity.norm() > 0 ? Point2{-gravity.x / gm, -gravity.y / gm} : Point2{0.0, 1.0};
@@ -270,7 +293,10 @@ inline double min_area_rectangle_angle(const std::vector<Point2>& hull, Point2 g
   for (int q = 0; q < 4; ++q) {
     const double a = best_angle + q * M_PI / 2.0;
     const double d = Point2{-std::sin(a), std::cos(a)}.dot(up);  // world direction of local +y
-    if (d > best_dot + 1e-12) { best_dot = d; angle = a; }
+    if (d > best_dot + 1e-12) {
+      best_dot = d;
+      angle = a;
+    }
   }
   return std::remainder(angle, 2.0 * M_PI);  // into [−π, π]
 }
@@ -281,10 +307,15 @@ inline CatenaryWellShape fit_well_in_frame(const std::vector<Point2>& hull, doub
   double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
   for (const auto& p : hull) {
     const double lx = c * p.x + s * p.y, ly = -s * p.x + c * p.y;
-    x0 = std::min(x0, lx); x1 = std::max(x1, lx); y0 = std::min(y0, ly); y1 = std::max(y1, ly);
+    x0 = std::min(x0, lx);
+    x1 = std::max(x1, lx);
+    y0 = std::min(y0, ly);
+    y1 = std::max(y1, ly);
   }
   CatenaryWellShape shape;
-  shape.alpha = alpha; shape.beta = beta; shape.n = n;
+  shape.alpha = alpha;
+  shape.beta = beta;
+  shape.n = n;
   shape.rotation_deg = angle * 180.0 / M_PI;
   // Anchor (bottom centre) in world coordinates: rotate (mid x, min y) back.
   const double mx = 0.5 * (x0 + x1);
@@ -311,7 +342,8 @@ inline double fit_frame_angle(const std::vector<Point2>& vertices, Point2 gravit
   const auto hull = convex_hull(vertices);
   const double ag = gravity_frame_angle(gravity);
   double ext = 0.0;
-  for (const auto& p : hull) for (const auto& q : hull) ext = std::max(ext, (p - q).norm());
+  for (const auto& p : hull)
+    for (const auto& q : hull) ext = std::max(ext, (p - q).norm());
   const bool sym = mirror_symmetric_along(vertices, ag, 1e-9 * std::max(ext, 1e-300));
   if (symmetric) *symmetric = sym;
   return sym ? ag : min_area_rectangle_angle(hull, gravity);

@@ -19,11 +19,15 @@ PluginInfo DynamicBoundary::info() {
 }
 
 DynamicBoundary::DynamicBoundary(const ParameterSet& p)
-    : layers_(p.integer("layers")), staggered_(p.flag("staggered")), clamp_(p.flag("clamp_density")),
-      offset_(p.number_in("offset", 0.0, 10.0)), layer_spacing_(p.number_in("layer_spacing", 0.1, 10.0)),
+    : layers_(p.integer("layers")),
+      staggered_(p.flag("staggered")),
+      clamp_(p.flag("clamp_density")),
+      offset_(p.number_in("offset", 0.0, 10.0)),
+      layer_spacing_(p.number_in("layer_spacing", 0.1, 10.0)),
       spacing_(p.number_in("spacing", 0.1, 10.0)) {
   if (layers_ < 1 || layers_ > 10)
-    throw InputError(p.where() + "/layers", "must be between 1 and 10, got " + std::to_string(layers_), "use 2 (paper) or 3-4 to cover the kernel support");
+    throw InputError(p.where() + "/layers", "must be between 1 and 10, got " + std::to_string(layers_),
+                     "use 2 (paper) or 3-4 to cover the kernel support");
 }
 
 void DynamicBoundary::setup(const SetupContext& ctx, WallParticles& wall) {

@@ -21,12 +21,20 @@ PluginInfo Ferrari::info() {
           "M. Ferrari, M. Dumbser, E. F. Toro, A. Armanini, A new 3D parallel SPH scheme for free surface flows, "
           "Computers & Fluids 38(6):1203-1217, 2009, doi:10.1016/j.compfluid.2008.11.012 (boundary conditions with locally "
           "point-mirrored particles x_G = 2x_w - x_i, u_nG = 2U_nw - u_ni; Rusanov density flux c_ij = max(c_i, c_j))",
-          {{"weighting", "mirrored_row", "-", "mirrored_row: ghost mass m_i*2ds_w/dx (the ghosts of i form one mirrored row at the fluid's spacing: Jacobian 2 of the point reflection); per_wall_particle: m_i*ds_w/dx (full mass per wall particle at the fluid spacing, the literal rule [UNVERIFIED]); one_image: kernel-weighted, normalised to one ghost mass per wall"},
+          {{"weighting", "mirrored_row", "-",
+            "mirrored_row: ghost mass m_i*2ds_w/dx (the ghosts of i form one mirrored row at the fluid's spacing: Jacobian 2 of the point "
+            "reflection); per_wall_particle: m_i*ds_w/dx (full mass per wall particle at the fluid spacing, the literal rule "
+            "[UNVERIFIED]); one_image: kernel-weighted, normalised to one ghost mass per wall"},
            {"spacing", 1.0, "dx", "arc-length spacing of the wall particles (paper: the fluid spacing [UNVERIFIED])"},
            {"offset", 0.0, "dx", "distance of the wall particles behind the wall curve (paper: on the solid surface)"},
-           {"artificial_viscosity", true, "bool", "include the core's Monaghan viscosity Pi_iG in the ghost pair (the ghost acts like a neighbour); false: the paper's inviscid wall"},
+           {"artificial_viscosity", true, "bool",
+            "include the core's Monaghan viscosity Pi_iG in the ghost pair (the ghost acts like a neighbour); false: the paper's inviscid "
+            "wall"},
            {"group_angle_deg", 30.0, "deg", "one_image: wall-particle normals within this angle belong to one wall"},
-           {"run_away", "none", "-", "none: the published wall alone (a particle pressed against the wall by its neighbours can pass: its own image's force ~ W'(2d) -> 0); reflect: also return a particle that ended a step outside through the wall, normal velocity reversed (plugins/common/run_away_reflection.hpp)"},
+           {"run_away", "none", "-",
+            "none: the published wall alone (a particle pressed against the wall by its neighbours can pass: its own image's force ~ "
+            "W'(2d) -> 0); reflect: also return a particle that ended a step outside through the wall, normal velocity reversed "
+            "(plugins/common/run_away_reflection.hpp)"},
            {"restitution", 1.0, "-", "run_away = reflect: factor on the returned depth and normal velocity"}}};
 }
 
@@ -48,14 +56,20 @@ void Ferrari::setup(const SetupContext& ctx, WallParticles& wall) {
   const double d = offset_ * ph.dx;
   const auto curve = d > 0 ? ctx.container.offset(d) : nullptr;
   const auto& line = curve ? *curve : ctx.container;
-  x_.clear(); y_.clear(); nx_.clear(); ny_.clear(); ds_.clear();
+  x_.clear();
+  y_.clear();
+  nx_.clear();
+  ny_.clear();
+  ds_.clear();
   wall.clear();
-  wall.joins_sums = false;   // markers: no force, no part in the core's sums
+  wall.joins_sums = false;  // markers: no force, no part in the core's sums
   wall.wants_density_rate = false;
   wall.positions_change = false;
   for (const auto& s : line.sample_by_arc_length(spacing_ * ph.dx)) {
-    x_.push_back(s.point.x); y_.push_back(s.point.y);
-    nx_.push_back(s.normal.x); ny_.push_back(s.normal.y);
+    x_.push_back(s.point.x);
+    y_.push_back(s.point.y);
+    nx_.push_back(s.normal.x);
+    ny_.push_back(s.normal.y);
     ds_.push_back(0.5 * (s.spacing_prev + s.spacing_next));
     wall.push_back(s.point.x, s.point.y, 0.0, 0.0, ph.eos.rho0, 0.0, ph.eos.c0, ph.fluid_mass, s.normal.x, s.normal.y, 0, -1);
   }
@@ -64,17 +78,17 @@ void Ferrari::setup(const SetupContext& ctx, WallParticles& wall) {
 }
 
 // The wall particles in reach of (xi, yi) with the weight of their ghost (see the header).
-#define FERRARI_GATHER(XI, YI, NEAR, TAKEN)                                                                 \
-  NEAR.clear();                                                                                             \
+#define FERRARI_GATHER(XI, YI, NEAR, TAKEN)                                                                          \
+  NEAR.clear();                                                                                                      \
   grid_.for_each_neighbour(XI, YI, x_.data(), y_.data(), h_, [&](std::uint32_t w, double rx, double ry, double r2) { \
-    if (rx * nx_[w] + ry * ny_[w] > 0.0 && r2 > 0.0) NEAR.push_back({w, rx, ry, r2, row_factor_ * ds_[w] / dx_});         \
-  });                                                                                                       \
+    if (rx * nx_[w] + ry * ny_[w] > 0.0 && r2 > 0.0) NEAR.push_back({w, rx, ry, r2, row_factor_ * ds_[w] / dx_});    \
+  });                                                                                                                \
   if (one_image_ && !NEAR.empty()) normalise(NEAR, TAKEN);
 
 namespace {
 template <class W>
-void normalise_groups(std::vector<Near>& near, std::vector<char>& taken, const W& kernel_w, const double* nx,
-                      const double* ny, double group_cos, double dx) {
+void normalise_groups(std::vector<Near>& near, std::vector<char>& taken, const W& kernel_w, const double* nx, const double* ny,
+                      double group_cos, double dx) {
   std::sort(near.begin(), near.end(), [](const Near& a, const Near& b) { return a.r2 < b.r2 || (a.r2 == b.r2 && a.w < b.w); });
   taken.assign(near.size(), 0);
   for (std::size_t k = 0; k < near.size(); ++k) {
@@ -84,13 +98,16 @@ void normalise_groups(std::vector<Near>& near, std::vector<char>& taken, const W
     for (std::size_t q = k; q < near.size(); ++q) {
       if (taken[q]) continue;
       if (nx[near[q].w] * nx[s] + ny[near[q].w] * ny[s] >= group_cos) {
-        taken[q] = 2;  // in this group
+        taken[q] = 2;                                                  // in this group
         near[q].weight *= dx * kernel_w(2.0 * std::sqrt(near[q].r2));  // Δs_w W(2 r_iw)
         sum += near[q].weight;
       }
     }
     for (std::size_t q = k; q < near.size(); ++q)
-      if (taken[q] == 2) { near[q].weight = sum > 0.0 ? near[q].weight / sum : 0.0; taken[q] = 1; }
+      if (taken[q] == 2) {
+        near[q].weight = sum > 0.0 ? near[q].weight / sum : 0.0;
+        taken[q] = 1;
+      }
   }
 }
 }  // namespace
@@ -99,7 +116,8 @@ std::vector<Ferrari::GhostView> Ferrari::ghosts_of(double xi, double yi) const {
   std::vector<Near> near;
   std::vector<char> taken;
   auto normalise = [&](std::vector<Near>& nr, std::vector<char>& tk) {
-    normalise_groups(nr, tk, [&](double r) { return kernel_.w(r); }, nx_.data(), ny_.data(), group_cos_, dx_);
+    normalise_groups(
+        nr, tk, [&](double r) { return kernel_.w(r); }, nx_.data(), ny_.data(), group_cos_, dx_);
   };
   FERRARI_GATHER(xi, yi, near, taken)
   std::vector<GhostView> out;
@@ -116,7 +134,8 @@ void Ferrari::terms(const K& kernel, const Physics& ph, const FluidParticles& f,
     std::vector<Near> near;
     std::vector<char> taken;
     auto normalise = [&](std::vector<Near>& nr, std::vector<char>& tk) {
-      normalise_groups(nr, tk, [&](double r) { return kernel.w(r); }, nx_.data(), ny_.data(), group_cos_, dx_);
+      normalise_groups(
+          nr, tk, [&](double r) { return kernel.w(r); }, nx_.data(), ny_.data(), group_cos_, dx_);
     };
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
@@ -124,7 +143,7 @@ void Ferrari::terms(const K& kernel, const Physics& ph, const FluidParticles& f,
       FERRARI_GATHER(xi, yi, near, taken)
       if (near.empty()) continue;
       const double vxi = f.vx[i], vyi = f.vy[i], rhoi = f.rho[i], pi = f.p[i], ci = f.c[i], mi = f.mass[i];
-      const double rhoG = rhoi, pG = pi, cG = ci;   // copied from i
+      const double rhoG = rhoi, pG = pi, cG = ci;  // copied from i
       const double Unw = 0.0;                      // fixed wall: normal velocity of the wall particle
       double ax = 0, ay = 0, drho = 0;
       for (const auto& g : near) {
@@ -133,14 +152,14 @@ void Ferrari::terms(const K& kernel, const Physics& ph, const FluidParticles& f,
         // x_i − x_G = 2 (x_i − x_w)
         const double dx = 2.0 * g.rx, dy = 2.0 * g.ry, r = 2.0 * std::sqrt(g.r2);
         const double fr = kernel.dw_dr(r) / r;
-        const double gx = dx * fr, gy = dy * fr;         // ∇_i W_iG
+        const double gx = dx * fr, gy = dy * fr;  // ∇_i W_iG
         const double un = vxi * nx + vyi * ny;
         const double vGx = vxi - 2.0 * (un - Unw) * nx, vGy = vyi - 2.0 * (un - Unw) * ny;  // u_nG = 2U_nw − u_n
         const double dvx = vxi - vGx, dvy = vyi - vGy;
         const double mG = g.weight * mi;
-        drho += mG * (dvx * gx + dvy * gy);                               // continuity
-        const double cij = std::max(ci, cG);                              // Rusanov signal speed
-        drho += (mG / rhoG) * cij * (rhoi - rhoG) * (dx * gx + dy * gy) / r;   // ≡ 0 since ρ_G = ρ_i
+        drho += mG * (dvx * gx + dvy * gy);                                   // continuity
+        const double cij = std::max(ci, cG);                                  // Rusanov signal speed
+        drho += (mG / rhoG) * cij * (rhoi - rhoG) * (dx * gx + dy * gy) / r;  // ≡ 0 since ρ_G = ρ_i
         double pterm = pi / (rhoi * rhoi) + pG / (rhoG * rhoG);
         if (viscosity_) {
           const double vdotx = dvx * dx + dvy * dy;
@@ -152,7 +171,9 @@ void Ferrari::terms(const K& kernel, const Physics& ph, const FluidParticles& f,
         ax -= mG * pterm * gx;
         ay -= mG * pterm * gy;
       }
-      out.ax[i] += ax; out.ay[i] += ay; out.drho[i] += drho;
+      out.ax[i] += ax;
+      out.ay[i] += ay;
+      out.drho[i] += drho;
     }
   }
 }
@@ -169,7 +190,9 @@ void Ferrari::load_state(const nlohmann::json& state) { run_away_.restore(state)
 
 nlohmann::json Ferrari::run_summary() const {
   nlohmann::json j = {{"wall_particles", x_.size()},
-                      {"weighting", one_image_ ? "one_image" : row_factor_ == 2.0 ? "mirrored_row" : "per_wall_particle"}};
+                      {"weighting", one_image_           ? "one_image"
+                                    : row_factor_ == 2.0 ? "mirrored_row"
+                                                         : "per_wall_particle"}};
   j.update(run_away_.summary());
   return j;
 }

@@ -130,7 +130,9 @@ class Ferrari final : public BoundaryTreatment {
   nlohmann::json run_summary() const override;
 
   // The ghosts of one fluid particle at (x, y) (tests): position, weight ω.
-  struct GhostView { double x, y, weight; };
+  struct GhostView {
+    double x, y, weight;
+  };
   std::vector<GhostView> ghosts_of(double x, double y) const;
 
  private:

@@ -19,30 +19,40 @@ struct Candidate {
 }  // namespace
 
 PluginInfo GhostTangent::info() {
-  return {"ghost_tangent",
-          "1.2",
-          "mirror (ghost) particles about the wall tangent of each boundary point, regenerated every evaluation; "
-          "free/no slip; mass division of excess ghosts (MBT), or point-reflected corner ghosts",
-          "M. Yildiz, R. A. Rook, A. Suleman, SPH with the multiple boundary tangent method, Int. J. Numer. Meth. Engng "
-          "77(10):1416-1438, 2009, doi:10.1002/nme.2458; A. Colagrossi, M. Landrini, Numerical simulation of interfacial "
-          "flows by smoothed particle hydrodynamics, J. Comput. Phys. 191(2):448-475, 2003, doi:10.1016/S0021-9991(03)00324-3 "
-          "(mirror ghosts; corner point reflection); mass division as in the dissertation sec. 5.1.2 steps 1-3",
-          {{"mode", "multiple_tangent", "-", "multiple_tangent (Yildiz et al. 2009: every boundary point mirrors the fluid in its support about its own tangent) or single_tangent (Colagrossi & Landrini 2003: tangent at the closest wall point)"},
-           {"slip", "free_slip", "-", "free_slip: v_g = v - 2(v.n)n (normal velocity reversed, dissertation 5.1.2); no_slip: v_g = 2 v_w - v"},
-           {"corner_treatment", "mass_division", "-", "mass_division: ghosts of one particle about one wall share its mass (m/N, dissertation 5.1.2 step 3); point_reflection: corner ghost 2x_c - x (Colagrossi & Landrini 2003); none: no division (over-counts, diagnostic)"},
-           {"spacing", 1.0, "dx", "arc-length spacing of the boundary points"},
-           {"group_angle_deg", 30.0, "deg", "boundary normals within this angle of a group's seed belong to the same wall (one image); = geometry's corner angle"},
-           {"support_factor", 2.0, "h", "support radius of a boundary point (kernel support 2h)"},
-           {"run_away", "reflect", "-", "reflect: a particle that ended a step outside is mirrored back through the wall, normal velocity reversed (the ghost swap; sph-blitz RunAwayCheck) - an isolated particle's own image cannot stop it since W'(0) = 0; none: the pure image method (particles can leave)"},
-           {"restitution", 1.0, "-", "run_away = reflect: factor on the returned depth and normal velocity (1: the particle takes its image's state, energy-neutral)"}},
-          // Mirroring about the local tangent assumes a locally convex wall: at a re-entrant corner
-          // the images of the fluid on one side land in the fluid on the other side of the corner
-          // (the dissertation's review: ghosts are "hard for complex geometry"). Measured on the
-          // conformance geometry family's notch (a step on the floor, two 270° corners, dx = 0.025):
-          // the resting fill and the falling block both diverged before 0.8 s.
-          {0.0, false,
-           "mirror images about the wall tangent assume a locally convex wall; at a re-entrant corner the images of one "
-           "side land in the fluid of the other"}};
+  return {
+      "ghost_tangent",
+      "1.2",
+      "mirror (ghost) particles about the wall tangent of each boundary point, regenerated every evaluation; "
+      "free/no slip; mass division of excess ghosts (MBT), or point-reflected corner ghosts",
+      "M. Yildiz, R. A. Rook, A. Suleman, SPH with the multiple boundary tangent method, Int. J. Numer. Meth. Engng "
+      "77(10):1416-1438, 2009, doi:10.1002/nme.2458; A. Colagrossi, M. Landrini, Numerical simulation of interfacial "
+      "flows by smoothed particle hydrodynamics, J. Comput. Phys. 191(2):448-475, 2003, doi:10.1016/S0021-9991(03)00324-3 "
+      "(mirror ghosts; corner point reflection); mass division as in the dissertation sec. 5.1.2 steps 1-3",
+      {{"mode", "multiple_tangent", "-",
+        "multiple_tangent (Yildiz et al. 2009: every boundary point mirrors the fluid in its support about its own tangent) or "
+        "single_tangent (Colagrossi & Landrini 2003: tangent at the closest wall point)"},
+       {"slip", "free_slip", "-", "free_slip: v_g = v - 2(v.n)n (normal velocity reversed, dissertation 5.1.2); no_slip: v_g = 2 v_w - v"},
+       {"corner_treatment", "mass_division", "-",
+        "mass_division: ghosts of one particle about one wall share its mass (m/N, dissertation 5.1.2 step 3); point_reflection: corner "
+        "ghost 2x_c - x (Colagrossi & Landrini 2003); none: no division (over-counts, diagnostic)"},
+       {"spacing", 1.0, "dx", "arc-length spacing of the boundary points"},
+       {"group_angle_deg", 30.0, "deg",
+        "boundary normals within this angle of a group's seed belong to the same wall (one image); = geometry's corner angle"},
+       {"support_factor", 2.0, "h", "support radius of a boundary point (kernel support 2h)"},
+       {"run_away", "reflect", "-",
+        "reflect: a particle that ended a step outside is mirrored back through the wall, normal velocity reversed (the ghost swap; "
+        "sph-blitz RunAwayCheck) - an isolated particle's own image cannot stop it since W'(0) = 0; none: the pure image method (particles "
+        "can leave)"},
+       {"restitution", 1.0, "-",
+        "run_away = reflect: factor on the returned depth and normal velocity (1: the particle takes its image's state, energy-neutral)"}},
+      // Mirroring about the local tangent assumes a locally convex wall: at a re-entrant corner
+      // the images of the fluid on one side land in the fluid on the other side of the corner
+      // (the dissertation's review: ghosts are "hard for complex geometry"). Measured on the
+      // conformance geometry family's notch (a step on the floor, two 270° corners, dx = 0.025):
+      // the resting fill and the falling block both diverged before 0.8 s.
+      {0.0, false,
+       "mirror images about the wall tangent assume a locally convex wall; at a re-entrant corner the images of one "
+       "side land in the fluid of the other"}};
 }
 
 GhostTangent::GhostTangent(const ParameterSet& p)
@@ -75,14 +85,20 @@ void GhostTangent::setup(const SetupContext& ctx, WallParticles& wall) {
       // Next to a corner the samples carry their segment's own normal (geometry/ wall_sampling).
       const auto& a = samples[(k + n - 1) % n];
       const auto& c = samples[(k + 1) % n];
-      b.ax = a.normal.x; b.ay = a.normal.y; b.bx = c.normal.x; b.by = c.normal.y;
+      b.ax = a.normal.x;
+      b.ay = a.normal.y;
+      b.bx = c.normal.x;
+      b.by = c.normal.y;
       corner_points_.push_back(points_.size());
     }
     points_.push_back(b);
   }
   px_.resize(points_.size());
   py_.resize(points_.size());
-  for (std::size_t k = 0; k < points_.size(); ++k) { px_[k] = points_[k].x; py_[k] = points_[k].y; }
+  for (std::size_t k = 0; k < points_.size(); ++k) {
+    px_[k] = points_[k].x;
+    py_[k] = points_[k].y;
+  }
   grid_.build(px_.data(), py_.data(), points_.size(), support_factor_ * h_);
   wall.joins_sums = true;
   wall.wants_density_rate = false;
@@ -119,7 +135,8 @@ void GhostTangent::generate(const geometry::Container& container, const FluidPar
         if (d > 0.0) cand.push_back({b, r2, d});
       });
       if (cand.empty()) continue;
-      std::sort(cand.begin(), cand.end(), [](const Candidate& a, const Candidate& b) { return a.r2 < b.r2 || (a.r2 == b.r2 && a.b < b.b); });
+      std::sort(cand.begin(), cand.end(),
+                [](const Candidate& a, const Candidate& b) { return a.r2 < b.r2 || (a.r2 == b.r2 && a.b < b.b); });
 
       auto emit = [&](double gx, double gy, double gvx, double gvy, double mass, double nx, double ny) {
         local.push_back({gx, gy, gvx, gvy, f.rho[i], f.p[i], f.c[i], mass, nx, ny, static_cast<std::int64_t>(i)});
@@ -128,13 +145,23 @@ void GhostTangent::generate(const geometry::Container& container, const FluidPar
       auto mirror = [&](double d, double nx, double ny, double mass) {
         const double gx = xi - 2.0 * d * nx, gy = yi - 2.0 * d * ny;
         double gvx, gvy;
-        if (no_slip_) { gvx = -vxi; gvy = -vyi; }                  // v_g = 2 v_w − v, v_w = 0
-        else { const double vn = vxi * nx + vyi * ny; gvx = vxi - 2.0 * vn * nx; gvy = vyi - 2.0 * vn * ny; }
+        if (no_slip_) {
+          gvx = -vxi;
+          gvy = -vyi;
+        }  // v_g = 2 v_w − v, v_w = 0
+        else {
+          const double vn = vxi * nx + vyi * ny;
+          gvx = vxi - 2.0 * vn * nx;
+          gvy = vyi - 2.0 * vn * ny;
+        }
         // Coincident images (same tangent line) merged: N particles of m/N ≡ one of mass m in every sum.
         for (std::size_t g = local.size(); g-- > 0;) {
           auto& o = local[g];
           const double ex = o.x - gx, ey = o.y - gy;
-          if (ex * ex + ey * ey <= merge_tol2) { o.mass += mass; return; }
+          if (ex * ex + ey * ey <= merge_tol2) {
+            o.mass += mass;
+            return;
+          }
         }
         emit(gx, gy, gvx, gvy, mass, nx, ny);
       };
@@ -148,9 +175,11 @@ void GhostTangent::generate(const geometry::Container& container, const FluidPar
           double gvx = -vxi, gvy = -vyi;
           if (!no_slip_) {  // two successive wall reflections R_a R_b v
             double ux = vxi, uy = vyi, vn = ux * B.bx + uy * B.by;
-            ux -= 2.0 * vn * B.bx; uy -= 2.0 * vn * B.by;
+            ux -= 2.0 * vn * B.bx;
+            uy -= 2.0 * vn * B.by;
             vn = ux * B.ax + uy * B.ay;
-            gvx = ux - 2.0 * vn * B.ax; gvy = uy - 2.0 * vn * B.ay;
+            gvx = ux - 2.0 * vn * B.ax;
+            gvy = uy - 2.0 * vn * B.ay;
           }
           emit(2.0 * B.x - xi, 2.0 * B.y - yi, gvx, gvy, mi, B.nx, B.ny);
         }
@@ -165,7 +194,10 @@ void GhostTangent::generate(const geometry::Container& container, const FluidPar
         for (std::size_t q = k; q < cand.size(); ++q) {
           if (taken[q]) continue;
           const auto& B = points_[cand[q].b];
-          if (B.nx * S.nx + B.ny * S.ny >= group_cos_) { taken[q] = 1; group.push_back(static_cast<std::uint32_t>(q)); }
+          if (B.nx * S.nx + B.ny * S.ny >= group_cos_) {
+            taken[q] = 1;
+            group.push_back(static_cast<std::uint32_t>(q));
+          }
         }
         if (multiple_) {
           // Dissertation §5.1.2 step 3: the N ghosts of one particle about one wall share its mass.
@@ -201,9 +233,18 @@ void GhostTangent::generate(const geometry::Container& container, const FluidPar
   std::size_t k = 0;
   for (const auto& b : buffers)
     for (const auto& g : b) {
-      wall.x[k] = g.x; wall.y[k] = g.y; wall.vx[k] = g.vx; wall.vy[k] = g.vy;
-      wall.rho[k] = g.rho; wall.p[k] = g.p; wall.c[k] = g.c; wall.mass[k] = g.mass;
-      wall.nx[k] = g.nx; wall.ny[k] = g.ny; wall.drho[k] = 0.0; wall.layer[k] = -1;
+      wall.x[k] = g.x;
+      wall.y[k] = g.y;
+      wall.vx[k] = g.vx;
+      wall.vy[k] = g.vy;
+      wall.rho[k] = g.rho;
+      wall.p[k] = g.p;
+      wall.c[k] = g.c;
+      wall.mass[k] = g.mass;
+      wall.nx[k] = g.nx;
+      wall.ny[k] = g.ny;
+      wall.drho[k] = 0.0;
+      wall.layer[k] = -1;
       wall.source[k] = g.source;
       ++k;
     }
@@ -218,8 +259,10 @@ nlohmann::json GhostTangent::save_state() const { return run_away_.state(); }
 void GhostTangent::load_state(const nlohmann::json& state) { run_away_.restore(state); }
 
 nlohmann::json GhostTangent::run_summary() const {
-  nlohmann::json j = {{"boundary_points", points_.size()}, {"corner_points", corner_points_.size()},
-                      {"max_ghosts", max_ghosts_}, {"max_images_per_particle", max_images_}};
+  nlohmann::json j = {{"boundary_points", points_.size()},
+                      {"corner_points", corner_points_.size()},
+                      {"max_ghosts", max_ghosts_},
+                      {"max_images_per_particle", max_images_}};
   j.update(run_away_.summary());
   return j;
 }

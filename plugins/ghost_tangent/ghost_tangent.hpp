@@ -121,8 +121,8 @@ class GhostTangent final : public BoundaryTreatment {
   // One boundary point of the wall description.
   struct BoundaryPoint {
     double x, y, nx, ny;
-    bool corner;           // a sharp-corner vertex (normal = bisector)
-    double ax, ay, bx, by; // corner only: the two adjacent wall normals
+    bool corner;            // a sharp-corner vertex (normal = bisector)
+    double ax, ay, bx, by;  // corner only: the two adjacent wall normals
   };
   // Builds the ghosts of `fluid` (used by refresh; public for tests).
   void generate(const geometry::Container& container, const FluidParticles& fluid, WallParticles& wall);

@@ -3,24 +3,31 @@
 namespace wallbench::plugins {
 
 PluginInfo LennardJones::info() {
-  return {"lennard_jones",
-          "1.0",
-          "Lennard-Jones boundary particles: f = D[(r0/r)^p1 - (r0/r)^p2] r_ab/r^2 for r <= r0 (Monaghan 1994)",
-          "J. J. Monaghan, Simulating free surface flows with SPH, J. Comput. Phys. 110(2):399-406, 1994, doi:10.1006/jcph.1994.1034 "
-          "(boundary force, D = 5gH, p1 = 12, p2 = 4); G. R. Liu, M. B. Liu, Smoothed Particle Hydrodynamics, World Scientific, 2003, eq. 4.93",
-          {{"D", 0.0, "m^2/s^2", "strength, of the order of the largest velocity squared; 0 = 5 |g| H (Monaghan 1994 dam break)"},
-           {"p1", 12.0, "1", "repulsive exponent (Monaghan 1994: 12; GPUSPH: 12; SWIFT fork: 4)"},
-           {"p2", 4.0, "1", "attractive exponent (Monaghan 1994: 4; GPUSPH: 6; SWIFT fork: 2)"},
-           {"r0", 1.0, "dx", "cut-off distance (Monaghan 1994: the initial particle spacing)"},
-           {"offset", 0.5, "dx", "distance of the boundary line behind the wall curve (0.5: first fluid row at r0, zero force at rest)"},
-           {"spacing", 1.0, "dx", "boundary-particle spacing along the wall"},
-           {"dt_stiffness_factor", 0.1, "1", "dt <= factor / omega, omega^2 = sum_b |dg/dr| (leapfrog stable below 2; 0.1 keeps its energy error (omega dt)^2/4 <= 0.25 %); 0 = no extra bound"}}};
+  return {
+      "lennard_jones",
+      "1.0",
+      "Lennard-Jones boundary particles: f = D[(r0/r)^p1 - (r0/r)^p2] r_ab/r^2 for r <= r0 (Monaghan 1994)",
+      "J. J. Monaghan, Simulating free surface flows with SPH, J. Comput. Phys. 110(2):399-406, 1994, doi:10.1006/jcph.1994.1034 "
+      "(boundary force, D = 5gH, p1 = 12, p2 = 4); G. R. Liu, M. B. Liu, Smoothed Particle Hydrodynamics, World Scientific, 2003, eq. 4.93",
+      {{"D", 0.0, "m^2/s^2", "strength, of the order of the largest velocity squared; 0 = 5 |g| H (Monaghan 1994 dam break)"},
+       {"p1", 12.0, "1", "repulsive exponent (Monaghan 1994: 12; GPUSPH: 12; SWIFT fork: 4)"},
+       {"p2", 4.0, "1", "attractive exponent (Monaghan 1994: 4; GPUSPH: 6; SWIFT fork: 2)"},
+       {"r0", 1.0, "dx", "cut-off distance (Monaghan 1994: the initial particle spacing)"},
+       {"offset", 0.5, "dx", "distance of the boundary line behind the wall curve (0.5: first fluid row at r0, zero force at rest)"},
+       {"spacing", 1.0, "dx", "boundary-particle spacing along the wall"},
+       {"dt_stiffness_factor", 0.1, "1",
+        "dt <= factor / omega, omega^2 = sum_b |dg/dr| (leapfrog stable below 2; 0.1 keeps its energy error (omega dt)^2/4 <= 0.25 %); 0 = "
+        "no extra bound"}}};
 }
 
 LennardJones::LennardJones(const ParameterSet& p)
-    : D_param_(p.number_in("D", 0.0, 1e12)), p1_(p.number_in("p1", 1.0, 64.0)), p2_(p.number_in("p2", 0.5, 63.0)),
-      r0_dx_(p.number_in("r0", 0.1, 10.0)), offset_(p.number_in("offset", -0.49, 10.0)),
-      spacing_(p.number_in("spacing", 0.1, 10.0)), dt_factor_(p.number_in("dt_stiffness_factor", 0.0, 2.0)) {
+    : D_param_(p.number_in("D", 0.0, 1e12)),
+      p1_(p.number_in("p1", 1.0, 64.0)),
+      p2_(p.number_in("p2", 0.5, 63.0)),
+      r0_dx_(p.number_in("r0", 0.1, 10.0)),
+      offset_(p.number_in("offset", -0.49, 10.0)),
+      spacing_(p.number_in("spacing", 0.1, 10.0)),
+      dt_factor_(p.number_in("dt_stiffness_factor", 0.0, 2.0)) {
   if (!(p1_ > p2_))
     throw InputError(p.where() + "/p1", "must be larger than p2 (got p1 = " + std::to_string(p1_) + ", p2 = " + std::to_string(p2_) + ")",
                      "use (12, 4) (Monaghan 1994), (12, 6) or (4, 2)");
@@ -38,7 +45,7 @@ void LennardJones::add_wall_terms(const StepContext&, const FluidParticles& flui
   const double r0 = r0_, D = D_, p1 = p1_, p2 = p2_;
   common::gather_wall_terms(fluid, markers_, out, [&](std::size_t, std::uint32_t, double dx, double dy, double r2, double& ax, double& ay) {
     const double f = factor(std::sqrt(r2), r0, D, p1, p2);  // D[(r0/r)^p1 − (r0/r)^p2]/r²
-    ax += f * dx;                                            // × r_ab
+    ax += f * dx;                                           // × r_ab
     ay += f * dy;
   });
 }
@@ -51,7 +58,8 @@ double LennardJones::max_time_step(const StepContext& ctx, const FluidParticles&
 #pragma omp parallel for reduction(max : w2max) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     double w2 = 0.0;
-    markers_.for_each_near(fluid.x[i], fluid.y[i], [&](std::uint32_t, double, double, double r2) { w2 += stiffness(std::sqrt(r2), r0, D, p1, p2); });
+    markers_.for_each_near(fluid.x[i], fluid.y[i],
+                           [&](std::uint32_t, double, double, double r2) { w2 += stiffness(std::sqrt(r2), r0, D, p1, p2); });
     w2max = std::max(w2max, w2);
   }
   // Diagnostic: the largest ω·dt the other criteria would have taken (ctx.dt = the core's choice so far).
@@ -60,7 +68,11 @@ double LennardJones::max_time_step(const StepContext& ctx, const FluidParticles&
 }
 
 nlohmann::json LennardJones::run_summary() const {
-  return {{"boundary_particles", markers_.size()}, {"D_used", D_}, {"r0_used", r0_}, {"p1", p1_}, {"p2", p2_},
+  return {{"boundary_particles", markers_.size()},
+          {"D_used", D_},
+          {"r0_used", r0_},
+          {"p1", p1_},
+          {"p2", p2_},
           {"max_bp_spacing", markers_.max_spacing()},
           {"max_omega_dt_before_bound", max_omega_dt_}};
 }

@@ -114,7 +114,7 @@ class LennardJones final : public BoundaryTreatment {
 
  private:
   double D_param_, p1_, p2_, r0_dx_, offset_, spacing_, dt_factor_;
-  double D_ = 0.0, r0_ = 0.0;        // resolved
+  double D_ = 0.0, r0_ = 0.0;          // resolved
   mutable double max_omega_dt_ = 0.0;  // largest ω_max·dt of the core's criteria (diagnostic)
   common::WallMarkers markers_;
 };

@@ -22,7 +22,8 @@ MdbcGhostValue mdbc_ghost_value(const MdbcSums& s, double det_threshold, double 
 PluginInfo ModifiedDynamicBoundary::info() {
   return {"mdbc",
           "1.0",
-          "modified DBC: boundary particles whose density is extrapolated from a ghost node mirrored into the fluid (first-order corrected, Shepard fallback)",
+          "modified DBC: boundary particles whose density is extrapolated from a ghost node mirrored into the fluid (first-order "
+          "corrected, Shepard fallback)",
           "A. English, J. M. Dominguez, R. Vacondio, A. J. C. Crespo, P. K. Stansby, S. J. Lind, L. Chiapponi, M. Gomez-Gesteira, "
           "Modified dynamic boundary conditions (mDBC) for general-purpose smoothed particle hydrodynamics (SPH): application to "
           "tank sloshing, dam break and fish pass problems, Computational Particle Mechanics 9:1-15, 2022, doi:10.1007/s40571-021-00403-3; "
@@ -32,13 +33,18 @@ PluginInfo ModifiedDynamicBoundary::info() {
            {"layer_spacing", 1.0, "dx", "distance between layers"},
            {"spacing", 1.0, "dx", "spacing of boundary particles along the wall"},
            {"det_threshold", 1e-3, "1", "below this abs(det A) the ghost density falls back to Shepard (DualSPHysics: 1e-3)"},
-           {"clamp_density", true, "bool", "clamp the boundary density to >= rho0 after the extrapolation (DBC's clamp, DualSPHysics); false = the extrapolation as written"}}};
+           {"clamp_density", true, "bool",
+            "clamp the boundary density to >= rho0 after the extrapolation (DBC's clamp, DualSPHysics); false = the extrapolation as "
+            "written"}}};
 }
 
 ModifiedDynamicBoundary::ModifiedDynamicBoundary(const ParameterSet& p)
-    : layers_param_(p.integer("layers")), offset_(p.number_in("offset", 0.0, 10.0)),
-      layer_spacing_(p.number_in("layer_spacing", 0.1, 10.0)), spacing_(p.number_in("spacing", 0.1, 10.0)),
-      det_threshold_(p.number_in("det_threshold", 0.0, 1.0)), clamp_(p.flag("clamp_density")) {
+    : layers_param_(p.integer("layers")),
+      offset_(p.number_in("offset", 0.0, 10.0)),
+      layer_spacing_(p.number_in("layer_spacing", 0.1, 10.0)),
+      spacing_(p.number_in("spacing", 0.1, 10.0)),
+      det_threshold_(p.number_in("det_threshold", 0.0, 1.0)),
+      clamp_(p.flag("clamp_density")) {
   if (layers_param_ < 0 || layers_param_ > 10)
     throw InputError(p.where() + "/layers", "must be between 0 and 10, got " + std::to_string(layers_param_),
                      "use 0 (as many as the kernel support needs)");
@@ -46,19 +52,20 @@ ModifiedDynamicBoundary::ModifiedDynamicBoundary(const ParameterSet& p)
 
 void ModifiedDynamicBoundary::setup(const SetupContext& ctx, WallParticles& wall) {
   wall.joins_sums = true;
-  wall.wants_density_rate = false;   // the density is set from the ghost node, not integrated
+  wall.wants_density_rate = false;  // the density is set from the ghost node, not integrated
   wall.positions_change = false;
-  wall.viscosity = WallViscosity::same_velocity;   // v_b = 0 in every term
+  wall.viscosity = WallViscosity::same_velocity;  // v_b = 0 in every term
   layers_ = layers_param_ > 0 ? layers_param_ : common::layers_for_support(ctx.physics, offset_, layer_spacing_);
   common::place_wall_layers(ctx.container, ctx.physics, layers_, offset_, layer_spacing_, spacing_, wall);
   const std::size_t n = wall.size();
-  gx_.resize(n); gy_.resize(n);
+  gx_.resize(n);
+  gy_.resize(n);
   order_.assign(n, MdbcGhostValue::Order::none);
   for (std::size_t b = 0; b < n; ++b) {
     const auto c = ctx.container.closest({wall.x[b], wall.y[b]});
     gx_[b] = 2.0 * c.point.x - wall.x[b];
     gy_[b] = 2.0 * c.point.y - wall.y[b];
-    wall.nx[b] = c.normal.x;   // the normal of the mirror (the wall at the closest point)
+    wall.nx[b] = c.normal.x;  // the normal of the mirror (the wall at the closest point)
     wall.ny[b] = c.normal.y;
   }
 }
@@ -69,8 +76,10 @@ void ModifiedDynamicBoundary::refresh_wall_particles(const StepContext& ctx, con
   const NeighbourGrid& grid = *ctx.fluid_grid;  // API 3: current for `f` in this stage
   const double support = ph.kernel.support();
   const std::size_t nw = wall.size();
-  const double* fx = f.x.data(); const double* fy = f.y.data();
-  const double* fm = f.mass.data(); const double* frho = f.rho.data();
+  const double* fx = f.x.data();
+  const double* fy = f.y.data();
+  const double* fm = f.mass.data();
+  const double* frho = f.rho.data();
   ph.kernel.visit([&](const auto& kernel) {
 #pragma omp parallel for schedule(static)
     for (std::size_t b = 0; b < nw; ++b) {
@@ -81,10 +90,18 @@ void ModifiedDynamicBoundary::refresh_wall_particles(const StepContext& ctx, con
         const double w = kernel.w(r), fr = r > 0.0 ? kernel.dw_dr_over_r(r) : 0.0;
         const double dxg = -rx, dyg = -ry, wx = rx * fr, wy = ry * fr;
         const double m = fm[j], v = m / frho[j];
-        s.a(0, 0) += v * w;  s.a(0, 1) += v * dxg * w;  s.a(0, 2) += v * dyg * w;
-        s.a(1, 0) += v * wx; s.a(1, 1) += v * dxg * wx; s.a(1, 2) += v * dyg * wx;
-        s.a(2, 0) += v * wy; s.a(2, 1) += v * dxg * wy; s.a(2, 2) += v * dyg * wy;
-        s.rhs(0) += m * w; s.rhs(1) += m * wx; s.rhs(2) += m * wy;
+        s.a(0, 0) += v * w;
+        s.a(0, 1) += v * dxg * w;
+        s.a(0, 2) += v * dyg * w;
+        s.a(1, 0) += v * wx;
+        s.a(1, 1) += v * dxg * wx;
+        s.a(1, 2) += v * dyg * wx;
+        s.a(2, 0) += v * wy;
+        s.a(2, 1) += v * dxg * wy;
+        s.a(2, 2) += v * dyg * wy;
+        s.rhs(0) += m * w;
+        s.rhs(1) += m * wx;
+        s.rhs(2) += m * wy;
       });
       const MdbcGhostValue g = mdbc_ghost_value(s, det_threshold_, eos.rho0);
       double rho = g.rho + (wall.x[b] - gx_[b]) * g.gradient(0) + (wall.y[b] - gy_[b]) * g.gradient(1);
@@ -103,8 +120,11 @@ nlohmann::json ModifiedDynamicBoundary::run_summary() const {
     first += o == MdbcGhostValue::Order::first;
     shepard += o == MdbcGhostValue::Order::shepard;
   }
-  return {{"layers", layers_}, {"det_threshold", det_threshold_}, {"clamp_density", clamp_},
-          {"last_refresh_first_order", first}, {"last_refresh_shepard", shepard},
+  return {{"layers", layers_},
+          {"det_threshold", det_threshold_},
+          {"clamp_density", clamp_},
+          {"last_refresh_first_order", first},
+          {"last_refresh_shepard", shepard},
           {"last_refresh_no_neighbours", static_cast<std::int64_t>(order_.size()) - first - shepard}};
 }
 

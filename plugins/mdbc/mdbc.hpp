@@ -73,8 +73,8 @@ struct MdbcSums {
 };
 
 struct MdbcGhostValue {
-  double rho;                    // ρ at the ghost node
-  Eigen::Vector2d gradient;      // ∇ρ at the ghost node (zero with the Shepard value)
+  double rho;                // ρ at the ghost node
+  Eigen::Vector2d gradient;  // ∇ρ at the ghost node (zero with the Shepard value)
   enum class Order { none, shepard, first } order;
 };
 
@@ -101,7 +101,7 @@ class ModifiedDynamicBoundary final : public BoundaryTreatment {
   int layers_param_, layers_ = 0;
   double offset_, layer_spacing_, spacing_, det_threshold_;
   bool clamp_;
-  std::vector<double> gx_, gy_;             // ghost nodes (fixed walls: computed once in setup)
+  std::vector<double> gx_, gy_;  // ghost nodes (fixed walls: computed once in setup)
   std::vector<MdbcGhostValue::Order> order_;
 };
 

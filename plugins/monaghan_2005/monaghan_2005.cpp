@@ -15,12 +15,16 @@ PluginInfo Monaghan2005::info() {
            {"mass_ratio", 1.0, "1", "boundary-particle mass m_k in units of the fluid particle mass (same mass: factor 1/2)"},
            {"offset", 0.0, "dx", "distance of the boundary line behind the wall curve (0: on the wall)"},
            {"spacing", 1.0, "dx", "boundary-particle spacing dp along the wall (chi support)"},
-           {"dt_stiffness_factor", 0.1, "1", "dt <= factor / omega, omega^2 = sum_k m_k/(m_a+m_k) chi |dGamma/dy| (the 1/y layer of Gamma; leapfrog stable below 2, 0.1 as lennard_jones); 0 = no extra bound (then a particle can step over the 1/y layer in one step)"}}};
+           {"dt_stiffness_factor", 0.1, "1",
+            "dt <= factor / omega, omega^2 = sum_k m_k/(m_a+m_k) chi |dGamma/dy| (the 1/y layer of Gamma; leapfrog stable below 2, 0.1 as "
+            "lennard_jones); 0 = no extra bound (then a particle can step over the 1/y layer in one step)"}}};
 }
 
 Monaghan2005::Monaghan2005(const ParameterSet& p)
-    : beta_factor_(p.number_in("beta_factor", 0.0, 100.0)), mass_ratio_(p.number_in("mass_ratio", 1e-6, 1e6)),
-      offset_(p.number_in("offset", -0.49, 10.0)), spacing_(p.number_in("spacing", 0.1, 10.0)),
+    : beta_factor_(p.number_in("beta_factor", 0.0, 100.0)),
+      mass_ratio_(p.number_in("mass_ratio", 1e-6, 1e6)),
+      offset_(p.number_in("offset", -0.49, 10.0)),
+      spacing_(p.number_in("spacing", 0.1, 10.0)),
       dt_factor_(p.number_in("dt_stiffness_factor", 0.0, 2.0)) {}
 
 void Monaghan2005::setup(const SetupContext& ctx, WallParticles& wall) {
@@ -38,7 +42,10 @@ void Monaghan2005::setup(const SetupContext& ctx, WallParticles& wall) {
   for (const auto& c : line.corners()) {
     if (!c.reentrant() || nb < 3) continue;
     for (std::size_t b = 0; b < nb; ++b)
-      if (std::hypot(markers_.x[b] - c.point.x, markers_.y[b] - c.point.y) < 1e-9 * ph.dx) { reentrant_[b] = 1; ++reentrant_count_; }
+      if (std::hypot(markers_.x[b] - c.point.x, markers_.y[b] - c.point.y) < 1e-9 * ph.dx) {
+        reentrant_[b] = 1;
+        ++reentrant_count_;
+      }
   }
 }
 
@@ -53,31 +60,42 @@ void Monaghan2005::setup(const SetupContext& ctx, WallParticles& wall) {
 // the corner BP and its neighbour still sum to 1 up to the corner; in the fan between the two
 // segments the nearest wall point is the corner itself: y = |r_ak|, χ = 1, along r̂_ak. Behind both
 // segments: no force (as y ≤ 0 elsewhere).
-bool Monaghan2005::law_geometry(std::uint32_t b, double dx, double dy, double& y, double& x, double& dp, double& ex,
-                                double& ey) const {
+bool Monaghan2005::law_geometry(std::uint32_t b, double dx, double dy, double& y, double& x, double& dp, double& ex, double& ey) const {
   const auto& m = markers_;
   if (!reentrant_[b]) {
-    y = dx * m.nx[b] + dy * m.ny[b];   // y = r_ak·n_k
-    if (!(y > 0.0)) return false;      // guard before β/y (PySPH pitfall)
-    const double t = dx * m.tx[b] + dy * m.ty[b];   // x = r_ak·t_k
+    y = dx * m.nx[b] + dy * m.ny[b];               // y = r_ak·n_k
+    if (!(y > 0.0)) return false;                  // guard before β/y (PySPH pitfall)
+    const double t = dx * m.tx[b] + dy * m.ty[b];  // x = r_ak·t_k
     x = std::abs(t);
     dp = t > 0.0 ? m.db_next[b] : m.db_prev[b];
-    ex = m.nx[b]; ey = m.ny[b];
+    ex = m.nx[b];
+    ey = m.ny[b];
     return true;
   }
   const std::size_t n = m.size();
-  const std::size_t bp = (b + n - 1) % n, bn = (b + 1) % n;   // on the previous / next segment
+  const std::size_t bp = (b + n - 1) % n, bn = (b + 1) % n;  // on the previous / next segment
   const double y1 = dx * m.nx[bp] + dy * m.ny[bp], y2 = dx * m.nx[bn] + dy * m.ny[bn];
   if (!(y1 > 0.0) && !(y2 > 0.0)) return false;
   const double u1 = dx * m.tx[bp] + dy * m.ty[bp], u2 = dx * m.tx[bn] + dy * m.ty[bn];
-  if (u1 < 0.0 && y1 > 0.0) {          // beside the previous segment
-    y = y1; x = -u1; dp = m.db_prev[b]; ex = m.nx[bp]; ey = m.ny[bp];
-  } else if (u2 > 0.0 && y2 > 0.0) {   // beside the next segment
-    y = y2; x = u2; dp = m.db_next[b]; ex = m.nx[bn]; ey = m.ny[bn];
-  } else {                             // the fan: the corner is the nearest wall point
+  if (u1 < 0.0 && y1 > 0.0) {  // beside the previous segment
+    y = y1;
+    x = -u1;
+    dp = m.db_prev[b];
+    ex = m.nx[bp];
+    ey = m.ny[bp];
+  } else if (u2 > 0.0 && y2 > 0.0) {  // beside the next segment
+    y = y2;
+    x = u2;
+    dp = m.db_next[b];
+    ex = m.nx[bn];
+    ey = m.ny[bn];
+  } else {  // the fan: the corner is the nearest wall point
     y = std::hypot(dx, dy);
     if (!(y > 0.0)) return false;
-    x = 0.0; dp = m.db_next[b]; ex = dx / y; ey = dy / y;
+    x = 0.0;
+    dp = m.db_next[b];
+    ex = dx / y;
+    ey = dy / y;
   }
   return true;
 }
@@ -128,8 +146,12 @@ double Monaghan2005::max_time_step(const StepContext& ctx, const FluidParticles&
 }
 
 nlohmann::json Monaghan2005::run_summary() const {
-  return {{"boundary_particles", markers_.size()}, {"beta_factor", beta_factor_}, {"mass_ratio", mass_ratio_},
-          {"max_bp_spacing", markers_.max_spacing()}, {"reentrant_corner_bps", reentrant_count_}, {"dt_stiffness_factor", dt_factor_},
+  return {{"boundary_particles", markers_.size()},
+          {"beta_factor", beta_factor_},
+          {"mass_ratio", mass_ratio_},
+          {"max_bp_spacing", markers_.max_spacing()},
+          {"reentrant_corner_bps", reentrant_count_},
+          {"dt_stiffness_factor", dt_factor_},
           {"max_omega_dt_before_bound", max_omega_dt_}};
 }
 

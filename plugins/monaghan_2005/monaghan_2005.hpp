@@ -117,7 +117,7 @@ class Monaghan2005 final : public BoundaryTreatment {
   bool law_geometry(std::uint32_t b, double dx, double dy, double& y, double& x, double& dp, double& ex, double& ey) const;
 
   double beta_factor_, mass_ratio_, offset_, spacing_, dt_factor_;
-  std::vector<char> reentrant_;   // per boundary particle: on a re-entrant corner
+  std::vector<char> reentrant_;  // per boundary particle: on a re-entrant corner
   std::size_t reentrant_count_ = 0;
   mutable double max_omega_dt_ = 0.0;
   common::WallMarkers markers_;

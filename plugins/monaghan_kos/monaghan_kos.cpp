@@ -16,16 +16,21 @@ PluginInfo MonaghanKos::info() {
             "between neighbours); published_2pi = 1/2[1+cos(2 pi xi/db)], |xi| <= db/2 (SPHysics guide eq. 2.15, zero midway between BPs)"},
            {"eps_u_factor", 20.0, "1", "eps(u_perp) = factor |u_perp|/c0 when approaching (guide eq. 2.18: 20; monaghanBC_2D.f: 40)"},
            {"eps_z_min", 0.02, "1", "eps(z) above the still-water level (guide eq. 2.17)"},
-           {"h_swl", 0.0, "m", "still-water level h0 above the container's lowest point (guide eq. 2.17); 0 = the fall height H (dam break: initial column height)"},
+           {"h_swl", 0.0, "m",
+            "still-water level h0 above the container's lowest point (guide eq. 2.17); 0 = the fall height H (dam break: initial column "
+            "height)"},
            {"offset", 0.0, "dx", "distance of the BP line behind the wall curve (SPHysics: BPs on the wall)"},
            {"spacing", 1.0, "dx", "BP spacing db along the wall (SPHysics: the fluid spacing)"},
            {"visc_wall", 0.0, "m^2/s", "SPHysics wall friction nu_wall (celij_BC_Monaghan_2D.f); 0 = off, free slip as published"}}};
 }
 
 MonaghanKos::MonaghanKos(const ParameterSet& p)
-    : A_factor_(p.number_in("A_factor", 0.0, 100.0)), eps_u_factor_(p.number_in("eps_u_factor", 0.0, 1000.0)),
-      eps_z_min_(p.number_in("eps_z_min", 0.0, 1.0)), h_swl_param_(p.number_in("h_swl", 0.0, 1e6)),
-      offset_(p.number_in("offset", -0.49, 10.0)), spacing_(p.number_in("spacing", 0.1, 10.0)),
+    : A_factor_(p.number_in("A_factor", 0.0, 100.0)),
+      eps_u_factor_(p.number_in("eps_u_factor", 0.0, 1000.0)),
+      eps_z_min_(p.number_in("eps_z_min", 0.0, 1.0)),
+      h_swl_param_(p.number_in("h_swl", 0.0, 1e6)),
+      offset_(p.number_in("offset", -0.49, 10.0)),
+      spacing_(p.number_in("spacing", 0.1, 10.0)),
       visc_wall_(p.number_in("visc_wall", 0.0, 1e3)) {
   profile_name_ = p.choice("p_profile", {"published_2pi", "sphysics_pi"});
   profile_ = profile_name_ == "sphysics_pi" ? Profile::sphysics_pi : Profile::published_2pi;
@@ -61,10 +66,10 @@ void MonaghanKos::add_wall_terms(const StepContext& ctx, const FluidParticles& f
         const double P = profile(prof, xi, db);
         if (P > 0.0) {
           const double ci = fluid.c[i];
-          const double A = A_factor * ci * ci * inv_h;                               // eq. 2.14
-          const double R = normal_profile(psi, h, A);                                // eq. 2.13
-          const double u_perp = vx * m.nx[b] + vy * m.ny[b];                         // v_BP = 0
-          const double eps = eps_z[b] + eps_velocity(u_perp, c0, eps_u);             // eqs. 2.16–2.18
+          const double A = A_factor * ci * ci * inv_h;                    // eq. 2.14
+          const double R = normal_profile(psi, h, A);                     // eq. 2.13
+          const double u_perp = vx * m.nx[b] + vy * m.ny[b];              // v_BP = 0
+          const double eps = eps_z[b] + eps_velocity(u_perp, c0, eps_u);  // eqs. 2.16–2.18
           const double f = R * P * eps;
           ax += f * m.nx[b];
           ay += f * m.ny[b];
@@ -82,8 +87,11 @@ void MonaghanKos::add_wall_terms(const StepContext& ctx, const FluidParticles& f
 }
 
 nlohmann::json MonaghanKos::run_summary() const {
-  return {{"boundary_particles", markers_.size()}, {"p_profile", profile_name_}, {"h_swl_used", h_swl_},
-          {"eps_u_factor", eps_u_factor_}, {"max_bp_spacing", markers_.max_spacing()},
+  return {{"boundary_particles", markers_.size()},
+          {"p_profile", profile_name_},
+          {"h_swl_used", h_swl_},
+          {"eps_u_factor", eps_u_factor_},
+          {"max_bp_spacing", markers_.max_spacing()},
           {"note", "no force for psi <= 0 (as published): a particle that reaches the BP line is not pushed back"}};
 }
 

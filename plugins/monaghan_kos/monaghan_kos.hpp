@@ -140,8 +140,8 @@ class MonaghanKos final : public BoundaryTreatment {
   double A_factor_, eps_u_factor_, eps_z_min_, h_swl_param_, offset_, spacing_, visc_wall_;
   Profile profile_;
   std::string profile_name_;
-  double h_swl_ = 0.0;               // resolved still-water level (m)
-  std::vector<double> eps_z_;        // ε(z) per BP (fixed wall: fixed)
+  double h_swl_ = 0.0;         // resolved still-water level (m)
+  std::vector<double> eps_z_;  // ε(z) per BP (fixed wall: fixed)
   common::WallMarkers markers_;
 };
 

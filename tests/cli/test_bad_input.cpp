@@ -50,26 +50,74 @@ TEST(BadInput, EachInvalidScenarioGivesOneMessageAndExitCode2) {
   const std::vector<Case> cases = {
       {"wrong_type", [](auto& j) { j["time"]["end"] = "soon"; }, {"/time/end", "must be a number"}},
       {"unknown_key", [](auto& j) { j["tme"] = 1; }, {"/tme", "unknown key", "known keys"}},
-      {"unknown_nested_key", [](auto& j) { j["physics"] = {{"alpah", 0.1}}; }, {"/physics/alpah", "alpha"}},
+      {"unknown_nested_key",
+       [](auto& j) {
+         j["physics"] = {{"alpah", 0.1}};
+       },
+       {"/physics/alpah", "alpha"}},
       {"zero_spacing", [](auto& j) { j["resolution"]["dx"] = 0.0; }, {"/resolution/dx", "must lie in [1e-06"}},
       {"negative_spacing", [](auto& j) { j["resolution"]["dx"] = -0.01; }, {"/resolution/dx", "must lie in [1e-06"}},
-      {"fluid_outside", [](auto& j) { j["fluid"][0]["max"] = {1.5, 0.4}; }, {"/fluid/0", "outside the container"}},
+      {"fluid_outside",
+       [](auto& j) {
+         j["fluid"][0]["max"] = {1.5, 0.4};
+       },
+       {"/fluid/0", "outside the container"}},
       {"no_fluid", [](auto& j) { j["fluid"] = nlohmann::json::array(); }, {"/fluid", "no fluid"}},
       {"missing_end", [](auto& j) { j["time"].erase("end"); }, {"/time/end", "required"}},
       {"no_boundary", [](auto& j) { j.erase("boundary"); }, {"/boundary/name", "no wall treatment chosen", "--boundary"}},
-      {"unknown_plugin", [](auto& j) { j["boundary"] = {{"name", "no_such_wall"}}; }, {"no_such_wall", "dynamic"}},
-      {"unknown_param", [](auto& j) { j["boundary"] = {{"name", "dynamic"}, {"params", {{"layerz", 2}}}}; }, {"/boundary/params/layerz", "layers"}},
-      {"bad_param_value", [](auto& j) { j["boundary"] = {{"name", "dynamic"}, {"params", {{"layers", 0}}}}; }, {"/boundary/params/layers"}},
+      {"unknown_plugin",
+       [](auto& j) {
+         j["boundary"] = {{"name", "no_such_wall"}};
+       },
+       {"no_such_wall", "dynamic"}},
+      {"unknown_param",
+       [](auto& j) {
+         j["boundary"] = {{"name", "dynamic"}, {"params", {{"layerz", 2}}}};
+       },
+       {"/boundary/params/layerz", "layers"}},
+      {"bad_param_value",
+       [](auto& j) {
+         j["boundary"] = {{"name", "dynamic"}, {"params", {{"layers", 0}}}};
+       },
+       {"/boundary/params/layers"}},
       {"bad_container", [](auto& j) { j["container"]["width"] = -1.0; }, {"/container/width"}},
       {"plugin_file_missing", [](auto& j) { j["plugins"] = {"nowhere/libwallbench_x.so"}; }, {"libwallbench_x.so", "does not exist"}},
       // Physical ranges (docs/scenario.md): each of these was accepted and hung or blew up in step 1–2.
-      {"huge_gravity", [](auto& j) { j["physics"] = {{"gravity", {1e300, -9.81}}}; }, {"/physics/gravity/0", "must lie in [-1000, 1000]"}},
-      {"huge_alpha", [](auto& j) { j["physics"] = {{"alpha", 1e300}}; }, {"/physics/alpha", "must lie in [0"}},
-      {"huge_beta", [](auto& j) { j["physics"] = {{"beta", 1e300}}; }, {"/physics/beta", "must lie in [0"}},
-      {"huge_gamma", [](auto& j) { j["physics"] = {{"gamma", 1e300}}; }, {"/physics/gamma", "must lie in [1"}},
-      {"huge_c0_factor", [](auto& j) { j["physics"] = {{"c0_factor", 1e300}}; }, {"/physics/c0_factor", "must lie in [1"}},
-      {"negative_alpha", [](auto& j) { j["physics"] = {{"alpha", -0.1}}; }, {"/physics/alpha", "must lie in"}},
-      {"negative_background_pressure", [](auto& j) { j["physics"] = {{"background_pressure", -100.0}}; }, {"/physics/background_pressure", "must lie in [0"}},
+      {"huge_gravity",
+       [](auto& j) {
+         j["physics"] = {{"gravity", {1e300, -9.81}}};
+       },
+       {"/physics/gravity/0", "must lie in [-1000, 1000]"}},
+      {"huge_alpha",
+       [](auto& j) {
+         j["physics"] = {{"alpha", 1e300}};
+       },
+       {"/physics/alpha", "must lie in [0"}},
+      {"huge_beta",
+       [](auto& j) {
+         j["physics"] = {{"beta", 1e300}};
+       },
+       {"/physics/beta", "must lie in [0"}},
+      {"huge_gamma",
+       [](auto& j) {
+         j["physics"] = {{"gamma", 1e300}};
+       },
+       {"/physics/gamma", "must lie in [1"}},
+      {"huge_c0_factor",
+       [](auto& j) {
+         j["physics"] = {{"c0_factor", 1e300}};
+       },
+       {"/physics/c0_factor", "must lie in [1"}},
+      {"negative_alpha",
+       [](auto& j) {
+         j["physics"] = {{"alpha", -0.1}};
+       },
+       {"/physics/alpha", "must lie in"}},
+      {"negative_background_pressure",
+       [](auto& j) {
+         j["physics"] = {{"background_pressure", -100.0}};
+       },
+       {"/physics/background_pressure", "must lie in [0"}},
       {"tiny_h_over_dx", [](auto& j) { j["resolution"]["h_over_dx"] = 0.1; }, {"/resolution/h_over_dx", "must lie in [1"}},
       {"cfl_above_one", [](auto& j) { j["time"]["cfl"] = 2.0; }, {"/time/cfl", "must lie in"}},
   };

@@ -94,8 +94,8 @@ TEST(CheckPlugin, AnUnreportedEnergyFailsTheLedgerCheckAlone) {
 TEST(CheckPlugin, ACrashingPluginIsAFailedCheckNotACrash) {
   const auto dir = test::temp_dir("check_plugin_segfault");
   const auto lib = fs::path(WALLBENCH_FIXTURE_DIR) / "faulty" / "libwallbench_fault_segfault.so";
-  const auto r = test::run_command(q(test::wallbench_cli()) + " check-plugin " + q(lib) + " --checks info,hydrostatic --out " +
-                                   q(dir / "check"));
+  const auto r =
+      test::run_command(q(test::wallbench_cli()) + " check-plugin " + q(lib) + " --checks info,hydrostatic --out " + q(dir / "check"));
   EXPECT_EQ(r.exit_code, 1) << r.output;
   const json report = read_json(dir / "check" / "check.json");
   ASSERT_TRUE(report.is_object()) << r.output;

@@ -37,9 +37,8 @@ std::string slurp(const fs::path& file) {
 // where the parallel code path must resume exactly, one where only the files matter (an
 // oversubscribed machine slows OpenMP's barriers by an order of magnitude).
 std::string run_arguments(const std::string& plugin, const fs::path& out, int threads = 1) {
-  return " run " + test::source_dir() + "/experiments/dam_break.json --boundary " + plugin + " --threads " +
-         std::to_string(threads) + " --quiet --out " +
-         out.string() + " --set resolution.dx=0.05 time.end=0.6 time.output_interval=0.1 time.checkpoint_every=0.1";
+  return " run " + test::source_dir() + "/experiments/dam_break.json --boundary " + plugin + " --threads " + std::to_string(threads) +
+         " --quiet --out " + out.string() + " --set resolution.dx=0.05 time.end=0.6 time.output_interval=0.1 time.checkpoint_every=0.1";
 }
 
 nlohmann::json figures(const fs::path& out) {  // summary.json without what measures the machine
@@ -210,7 +209,8 @@ TEST(RunBudget, AScenarioAboveTheParticleStepBudgetIsRefusedBeforeItRuns) {
   // only when the flow compresses the fluid or accelerates it beyond g).
   const auto manifest = nlohmann::json::parse(slurp(dir / "within" / "run.json"));
   const auto summary = nlohmann::json::parse(slurp(dir / "within" / "summary.json"));
-  const double estimated = manifest["estimate"]["steps"], done = summary["steps"].get<double>() + summary["fair_start"]["settle"]["steps"].get<double>();
+  const double estimated = manifest["estimate"]["steps"],
+               done = summary["steps"].get<double>() + summary["fair_start"]["settle"]["steps"].get<double>();
   EXPECT_GT(done, 0.5 * estimated);
   EXPECT_LT(done, 2.0 * estimated);
   EXPECT_EQ(manifest["estimate"]["fluid_particles"].get<double>(), summary["fluid_particles"].get<double>());
@@ -225,8 +225,8 @@ TEST(RunBudget, AScenarioThatCannotFitInMemoryIsRefusedBeforeAllocating) {
   const auto dir = test::temp_dir("memory");
   // Under a 1.5 GB address-space limit (as a batch system sets one), the dam break at dx = 0.5 mm
   // (8e6 fluid particles, ≈ 5 GB at the measured bytes per particle) must be refused up front.
-  const auto r = test::run_command("ulimit -v 1500000 && " + test::wallbench_cli() + run_arguments("dynamic", dir / "big") +
-                                   " resolution.dx=0.0005");
+  const auto r =
+      test::run_command("ulimit -v 1500000 && " + test::wallbench_cli() + run_arguments("dynamic", dir / "big") + " resolution.dx=0.0005");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("MB available"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("resolution.dx"), std::string::npos) << r.output;
@@ -255,7 +255,10 @@ TEST(CompareResume, AKilledCompareRerunsOnlyItsUnfinishedCasesAndRebuildsTheTabl
   int status = 0;
   bool finished_first = false;
   while (!(fs::exists(killed / "dynamic" / "case.json") && !checkpoints(killed / "monaghan_kos").empty())) {
-    if (::waitpid(pid, &status, WNOHANG) == pid) { finished_first = true; break; }
+    if (::waitpid(pid, &status, WNOHANG) == pid) {
+      finished_first = true;
+      break;
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   ASSERT_FALSE(finished_first) << "the compare finished before it could be killed";

@@ -113,8 +113,9 @@ std::size_t count_lines(const std::string& text) {
 
 TEST(Compare, UnknownBoundaryIsBadInput) {
   const fs::path dir = scratch("unknown");
-  const Result r = wallbench(concat({"compare", kDamBreak.string(), "--boundaries", "dynamic,no_such_wall", "--out",
-                                     (dir / "out").string(), "--no-plots"}, kTiny), dir);
+  const Result r = wallbench(
+      concat({"compare", kDamBreak.string(), "--boundaries", "dynamic,no_such_wall", "--out", (dir / "out").string(), "--no-plots"}, kTiny),
+      dir);
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("unknown boundary 'no_such_wall'"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("dynamic"), std::string::npos) << "the message lists the known plugins: " << r.err;
@@ -139,14 +140,15 @@ TEST(Compare, BadBaselineIsBadInput) {
       {R"({"plugins": {"dynamic": {"energy_mech_rel": {"lo": -0.3}}}})", {"energy_mech_rel/lo", "unknown key"}},
       // validation.bottom_pressure was replaced by the hydrostatic field: an old bound says so.
       {R"({"plugins": {"dynamic": {"max_abs_bottom_pressure_rel_error": 0.01}}})",
-       {"max_abs_bottom_pressure_rel_error", "no longer exists", "hydrostatic_intercept_rel_error",
-        "hydrostatic_slope_rel_error", "hydrostatic_wall_load_rel_error"}},
+       {"max_abs_bottom_pressure_rel_error", "no longer exists", "hydrostatic_intercept_rel_error", "hydrostatic_slope_rel_error",
+        "hydrostatic_wall_load_rel_error"}},
   };
   for (const auto& [text, expected] : cases) {
     std::ofstream(dir / "b.json") << text;
-    const Result r = wallbench(concat({"compare", kDamBreak.string(), "--boundaries", "dynamic", "--out",
-                                       (dir / "out").string(), "--no-plots", "--baseline", (dir / "b.json").string()},
-                                      kTiny), dir);
+    const Result r = wallbench(concat({"compare", kDamBreak.string(), "--boundaries", "dynamic", "--out", (dir / "out").string(),
+                                       "--no-plots", "--baseline", (dir / "b.json").string()},
+                                      kTiny),
+                               dir);
     EXPECT_EQ(r.code, 2) << text << "\n" << r.err;
     for (const auto& e : expected) EXPECT_NE(r.err.find(e), std::string::npos) << text << "\n" << r.err;
     EXPECT_FALSE(fs::exists(dir / "out" / "dynamic" / "summary.json")) << "nothing runs on a bad baseline";
@@ -158,8 +160,8 @@ TEST(Compare, TinyComparisonWritesOneRowPerPlugin) {
   const auto names = plugin_names(dir);
   ASSERT_FALSE(names.empty());
   const fs::path out = dir / "out";
-  const Result r = wallbench(concat({"compare", kDamBreak.string(), "--boundaries", "all", "--out", out.string(),
-                                     "--no-plots"}, kTiny), dir);
+  const Result r =
+      wallbench(concat({"compare", kDamBreak.string(), "--boundaries", "all", "--out", out.string(), "--no-plots"}, kTiny), dir);
   ASSERT_EQ(r.code, 0) << r.err;
 
   const json rows = json::parse(slurp(out / "comparison.json"));
@@ -187,10 +189,9 @@ TEST(Compare, TinyComparisonWritesOneRowPerPlugin) {
   EXPECT_NE(csv.find("surge_front_rms_error_Z"), std::string::npos);
   // The figures before the constraint stage stand next to escaped, the wall work's two parts next to
   // the residual; the dam break has a front fit but no hydrostatic field, probes or fitted well.
-  EXPECT_NE(csv.find(",escaped_total,crossings,crossed_particles,max_depth_over_dx,outside_max,"), std::string::npos)
+  EXPECT_NE(csv.find(",escaped_total,crossings,crossed_particles,max_depth_over_dx,outside_max,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",energy_residual_rel,energy_residual_max_rel,wall_work_force_rel,wall_work_constraint_rel,"), std::string::npos)
       << csv;
-  EXPECT_NE(csv.find(",energy_residual_rel,energy_residual_max_rel,wall_work_force_rel,wall_work_constraint_rel,"),
-            std::string::npos) << csv;
   EXPECT_EQ(csv.find("hydrostatic_"), std::string::npos) << csv;
   EXPECT_EQ(csv.find("probe_"), std::string::npos) << csv;
   EXPECT_EQ(csv.find("bottom_pressure"), std::string::npos) << csv;
@@ -199,17 +200,18 @@ TEST(Compare, TinyComparisonWritesOneRowPerPlugin) {
   for (const auto& b : names) EXPECT_NE(md.find("| " + b + " | "), std::string::npos) << md;
   EXPECT_NE(md.find("| dynamic | ok |"), std::string::npos) << md;
   EXPECT_NE(md.find("Legend"), std::string::npos);
-  EXPECT_NE(md.find("- **crossings**: particle-steps that ended outside the container BEFORE the plugin's constraint"),
-            std::string::npos) << md;
+  EXPECT_NE(md.find("- **crossings**: particle-steps that ended outside the container BEFORE the plugin's constraint"), std::string::npos)
+      << md;
   EXPECT_NE(md.find("- **escaped**: distinct fluid particles that were ever outside the container, checked every "
-                    "step AFTER"), std::string::npos) << md;
+                    "step AFTER"),
+            std::string::npos)
+      << md;
   EXPECT_NE(r.out.find("| boundary | status |"), std::string::npos) << "the table goes to stdout";
 }
 
 // The JUnit outcome element of one check: "failure", "system-out" (passed), "skipped" or "" (absent),
 // and the failure message.
-std::pair<std::string, std::string> junit_outcome(const std::string& xml, const std::string& plugin,
-                                                  const std::string& check) {
+std::pair<std::string, std::string> junit_outcome(const std::string& xml, const std::string& plugin, const std::string& check) {
   const std::string head = "classname=\"wallbench.compare.dam_break." + plugin + "\" name=\"" + check + "\"";
   const auto at = xml.find(head);
   if (at == std::string::npos) return {"", ""};
@@ -227,8 +229,7 @@ std::pair<std::string, std::string> junit_outcome(const std::string& xml, const 
 TEST(Compare, BaselinePassesThenABandFailsBothWays) {
   const fs::path dir = scratch("baseline");
   const fs::path out = dir / "out", baseline = dir / "baseline.json";
-  const auto base_args = concat({"compare", kDamBreak.string(), "--boundaries", "dynamic", "--out", out.string(),
-                                 "--no-plots"}, kTiny);
+  const auto base_args = concat({"compare", kDamBreak.string(), "--boundaries", "dynamic", "--out", out.string(), "--no-plots"}, kTiny);
   Result r = wallbench(concat(base_args, {"--write-baseline", baseline.string()}), dir);
   ASSERT_EQ(r.code, 0) << r.err;
   json b = json::parse(slurp(baseline));
@@ -271,8 +272,8 @@ TEST(Compare, BaselinePassesThenABandFailsBothWays) {
   r = wallbench(concat(base_args, {"--baseline", baseline.string(), "--junit", (dir / "pass.xml").string()}), dir);
   EXPECT_EQ(r.code, 0) << r.out << r.err;
   const std::string pass = slurp(dir / "pass.xml");
-  for (const char* check : {"status", "escaped_total", "crossings", "crossed_particles", "energy_residual_rel",
-                            "energy_residual_max_rel", "energy_mech_rel", "surge_front_rms_error_Z"})
+  for (const char* check : {"status", "escaped_total", "crossings", "crossed_particles", "energy_residual_rel", "energy_residual_max_rel",
+                            "energy_mech_rel", "surge_front_rms_error_Z"})
     EXPECT_EQ(junit_outcome(pass, "dynamic", check).first, "system-out") << check << "\n" << pass;
   EXPECT_EQ(pass.find("<failure"), std::string::npos) << pass;
 
@@ -290,8 +291,7 @@ TEST(Compare, BaselinePassesThenABandFailsBothWays) {
   // energy_mech_rel: the value lies below the band (less energy lost than the baseline allows)
   b["plugins"]["dynamic"]["energy_mech_rel"] = {{"min", mech + 1e-6 * std::abs(mech)}, {"max", mech + 0.1}};
   // energy_residual_rel: the value lies above the band
-  b["plugins"]["dynamic"]["energy_residual_rel"] = {{"min", residual - 1.0},
-                                                    {"max", residual - 1e-6 * std::abs(residual)}};
+  b["plugins"]["dynamic"]["energy_residual_rel"] = {{"min", residual - 1.0}, {"max", residual - 1e-6 * std::abs(residual)}};
   std::ofstream(baseline) << b.dump(2);
   r = wallbench(concat(base_args, {"--baseline", baseline.string(), "--junit", (dir / "fail.xml").string()}), dir);
   EXPECT_EQ(r.code, 1) << r.out << r.err;
@@ -317,8 +317,7 @@ TEST(Compare, BaselinePassesThenABandFailsBothWays) {
 
   // Bands a hair outside the figures on both sides pass.
   b["plugins"]["dynamic"]["escaped_total"] = {{"max", escaped}};
-  b["plugins"]["dynamic"]["energy_mech_rel"] = {{"min", mech - 1e-6 * std::abs(mech)},
-                                                {"max", mech + 1e-6 * std::abs(mech)}};
+  b["plugins"]["dynamic"]["energy_mech_rel"] = {{"min", mech - 1e-6 * std::abs(mech)}, {"max", mech + 1e-6 * std::abs(mech)}};
   b["plugins"]["dynamic"]["energy_residual_rel"] = {{"min", nudge(residual, residual > 0 ? 1 - 1e-6 : 1 + 1e-6)},
                                                     {"max", nudge(residual, residual > 0 ? 1 + 1e-6 : 1 - 1e-6)}};
   std::ofstream(baseline) << b.dump(2);
@@ -345,9 +344,9 @@ TEST(Compare, BaselinePassesThenABandFailsBothWays) {
   b = json::parse(slurp(baseline));
   b["plugins"]["dynamic"] = {{"status", "ok"}};
   std::ofstream(baseline) << b.dump(2);
-  r = wallbench({"compare", kDamBreak.string(), "--boundaries", "dynamic", "--out", out.string(), "--no-plots",
-                 "--set", "resolution.dx=0.1", "--set", "time.end=1000", "--case-timeout", "0.5", "--baseline",
-                 baseline.string()}, dir);
+  r = wallbench({"compare", kDamBreak.string(), "--boundaries", "dynamic", "--out", out.string(), "--no-plots", "--set",
+                 "resolution.dx=0.1", "--set", "time.end=1000", "--case-timeout", "0.5", "--baseline", baseline.string()},
+                dir);
   EXPECT_EQ(r.code, 1) << r.out << r.err;
   EXPECT_NE(r.out.find("FAIL dynamic status: status timeout, baseline allows ok"), std::string::npos) << r.out;
 }
@@ -361,8 +360,7 @@ TEST(Compare, WriteBaselineUpdatesAnOldFile) {
     "plugins": {"ghost_tangent": {"status": "ok", "max_escaped_total": 3, "max_abs_bottom_pressure_rel_error": 0.01,
                                   "note": "kept"},
                 "dynamic": {"status": "ok", "max_escaped_total": 3, "note": "why dynamic moved"}}})";
-  const auto base_args = concat({"compare", kDamBreak.string(), "--boundaries", "dynamic", "--out", out.string(),
-                                 "--no-plots"}, kTiny);
+  const auto base_args = concat({"compare", kDamBreak.string(), "--boundaries", "dynamic", "--out", out.string(), "--no-plots"}, kTiny);
   Result r = wallbench(concat(base_args, {"--write-baseline", baseline.string()}), dir);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("dropped /plugins/ghost_tangent/max_abs_bottom_pressure_rel_error"), std::string::npos) << r.err;
@@ -386,36 +384,45 @@ TEST(Compare, ValidationColumnsFollowTheScenario) {
   const fs::path dir = scratch("columns");
   {
     const fs::path out = dir / "hydrostatic";
-    const Result r = wallbench({"compare", (kSource / "experiments" / "hydrostatic.json").string(), "--boundaries",
-                                "dynamic", "--out", out.string(), "--no-plots", "--set", "resolution.dx=0.1", "--set",
-                                "time.end=0.1", "--set", "validation.hydrostatic.settle_time=0.05"}, dir);
+    const Result r =
+        wallbench({"compare", (kSource / "experiments" / "hydrostatic.json").string(), "--boundaries", "dynamic", "--out", out.string(),
+                   "--no-plots", "--set", "resolution.dx=0.1", "--set", "time.end=0.1", "--set", "validation.hydrostatic.settle_time=0.05"},
+                  dir);
     ASSERT_EQ(r.code, 0) << r.err;
     const std::string csv = slurp(out / "comparison.csv");
     EXPECT_NE(csv.find(",hydrostatic_intercept_rel_error,hydrostatic_slope_rel_error,hydrostatic_wall_load_rel_error,"
-                       "hydrostatic_near_wall_row_anomaly,"), std::string::npos) << csv;
+                       "hydrostatic_near_wall_row_anomaly,"),
+              std::string::npos)
+        << csv;
     EXPECT_EQ(csv.find("surge_front"), std::string::npos) << csv;
     EXPECT_EQ(csv.find("n_used"), std::string::npos) << "only dynamic ran: " << csv;
     const std::string md = slurp(out / "comparison.md");
     EXPECT_NE(md.find("| row-1 anomaly |"), std::string::npos) << md;
     EXPECT_NE(md.find("- **row-1 anomaly**: p_row/(ρ0 g (η - z_row)) - 1 for the FIRST particle row next to the "
-                      "bottom wall only"), std::string::npos) << md;
+                      "bottom wall only"),
+              std::string::npos)
+        << md;
     EXPECT_NE(md.find("not the field"), std::string::npos) << md;
     // The field's figures are in the run's series too, every row.
     const std::string series = slurp(out / "dynamic" / "series.csv");
     const std::string header = series.substr(0, series.find('\n'));
     EXPECT_NE(header.find(",free_surface_height,p_interior_intercept,p_interior_slope,p_intercept_rel_error,p_slope_rel_error,"
-                          "wall_load_rel_error,near_wall_row_pressure,near_wall_row_anomaly"), std::string::npos) << header;
+                          "wall_load_rel_error,near_wall_row_pressure,near_wall_row_anomaly"),
+              std::string::npos)
+        << header;
   }
   {
     // the front's shift and slope need a few reference points (T ≤ 0.84 by t = 0.2 s)
     const fs::path out = dir / "front";
-    const Result r = wallbench({"compare", kDamBreak.string(), "--boundaries", "dynamic", "--out", out.string(),
-                                "--no-plots", "--set", "resolution.dx=0.1", "--set", "time.end=0.2"}, dir);
+    const Result r = wallbench({"compare", kDamBreak.string(), "--boundaries", "dynamic", "--out", out.string(), "--no-plots", "--set",
+                                "resolution.dx=0.1", "--set", "time.end=0.2"},
+                               dir);
     ASSERT_EQ(r.code, 0) << r.err;
     const std::string csv = slurp(out / "comparison.csv");
     EXPECT_NE(csv.find(",surge_front_rms_error_Z,surge_front_max_error_Z,surge_front_time_shift_T,"
                        "surge_front_rms_error_Z_shifted,surge_front_slope_dZdT,surge_front_slope_dZdT_reference,"),
-              std::string::npos) << csv;
+              std::string::npos)
+        << csv;
     const std::string md = slurp(out / "comparison.md");
     EXPECT_NE(md.find("| front dZ/dT sim / M&M |"), std::string::npos) << md;
     const json row = json::parse(slurp(out / "comparison.json")).at(0);
@@ -427,14 +434,16 @@ TEST(Compare, ValidationColumnsFollowTheScenario) {
   }
   {
     const fs::path out = dir / "lobovsky";
-    const Result r = wallbench({"compare", (kSource / "experiments" / "lobovsky_dam_break.json").string(),
-                                "--boundaries", "dynamic,catenary_2np", "--out", out.string(), "--no-plots", "--set",
-                                "resolution.dx=0.03"}, dir);
+    const Result r = wallbench({"compare", (kSource / "experiments" / "lobovsky_dam_break.json").string(), "--boundaries",
+                                "dynamic,catenary_2np", "--out", out.string(), "--no-plots", "--set", "resolution.dx=0.03"},
+                               dir);
     ASSERT_EQ(r.code, 0) << r.err;
     const std::string csv = slurp(out / "comparison.csv");
     EXPECT_NE(csv.find(",probe_P1_rms_error_over_rhogH,probe_P1_first_peak_p_over_rhogH,"
                        "probe_P1_reference_first_peak_p_over_rhogH,probe_P1_first_peak_T,probe_P1_reference_first_peak_T,"
-                       "probe_P1_max_p_over_rhogH,"), std::string::npos) << csv;
+                       "probe_P1_max_p_over_rhogH,"),
+              std::string::npos)
+        << csv;
     EXPECT_NE(csv.find(",n_used,"), std::string::npos) << "catenary_2np fitted a well to the box: " << csv;
     const std::string md = slurp(out / "comparison.md");
     EXPECT_NE(md.find("| P1 peak/ρgH sim / exp |"), std::string::npos) << md;
@@ -442,8 +451,7 @@ TEST(Compare, ValidationColumnsFollowTheScenario) {
     for (const auto& row : rows) {
       if (row.at("boundary") != "catenary_2np") continue;
       const auto n = row["boundary_summary"]["fitted_shape"]["n"];
-      EXPECT_NE(md.find(" | " + std::to_string(n.get<long long>()) + " |\n"), std::string::npos)
-          << "n_used is the last column: " << md;
+      EXPECT_NE(md.find(" | " + std::to_string(n.get<long long>()) + " |\n"), std::string::npos) << "n_used is the last column: " << md;
     }
   }
 }
@@ -452,9 +460,9 @@ TEST(Compare, TimedOutCaseIsReportedAndTheComparisonCompletes) {
   const fs::path dir = scratch("timeout");
   const fs::path out = dir / "out";
   const auto t0 = std::chrono::steady_clock::now();
-  const Result r = wallbench({"compare", kDamBreak.string(), "--boundaries", "all", "--out", out.string(),
-                              "--no-plots", "--set", "resolution.dx=0.1", "--set", "time.end=1000",
-                              "--case-timeout", "1"}, dir);
+  const Result r = wallbench({"compare", kDamBreak.string(), "--boundaries", "all", "--out", out.string(), "--no-plots", "--set",
+                              "resolution.dx=0.1", "--set", "time.end=1000", "--case-timeout", "1"},
+                             dir);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_EQ(r.code, 0) << "no baseline: a timeout is reported, not an error\n" << r.err;
   EXPECT_LT(seconds, 60.0);
@@ -484,8 +492,8 @@ TEST(Compare, APluginThatSegfaultsThrowsOrHangsIsOneRowAndTheOthersComplete) {
   const fs::path dir = scratch("faulty");
   const fs::path out = dir / "out";
   const Result r = wallbench({"compare", kDamBreak.string(), "--boundaries", "dynamic,fault_segfault,fault_throw,fault_hang",
-                              "--plugin-path", (fs::path(WALLBENCH_FIXTURE_DIR) / "faulty").string(), "--out", out.string(),
-                              "--no-plots", "--set", "resolution.dx=0.1", "--set", "time.end=0.3", "--case-timeout", "10"},
+                              "--plugin-path", (fs::path(WALLBENCH_FIXTURE_DIR) / "faulty").string(), "--out", out.string(), "--no-plots",
+                              "--set", "resolution.dx=0.1", "--set", "time.end=0.3", "--case-timeout", "10"},
                              dir);
   EXPECT_EQ(r.code, 0) << "no baseline: failed rows are reported, not an error\n" << r.err;
   const json rows = json::parse(slurp(out / "comparison.json"));
@@ -498,20 +506,23 @@ TEST(Compare, APluginThatSegfaultsThrowsOrHangsIsOneRowAndTheOthersComplete) {
   EXPECT_NE(by_name["fault_throw"].dump().find("the wall-advance stage threw"), std::string::npos) << by_name["fault_throw"].dump();
   EXPECT_EQ(by_name["fault_hang"].at("status"), "timeout") << by_name["fault_hang"].dump();
   // Each failed row says what happened (the driver's note: the signal, the error, the timeout).
-  EXPECT_NE(by_name["fault_segfault"]["driver"]["note"].get<std::string>().find("signal 11"), std::string::npos) << by_name["fault_segfault"].dump();
-  EXPECT_NE(by_name["fault_hang"]["driver"]["note"].get<std::string>().find("--case-timeout"), std::string::npos) << by_name["fault_hang"].dump();
+  EXPECT_NE(by_name["fault_segfault"]["driver"]["note"].get<std::string>().find("signal 11"), std::string::npos)
+      << by_name["fault_segfault"].dump();
+  EXPECT_NE(by_name["fault_hang"]["driver"]["note"].get<std::string>().find("--case-timeout"), std::string::npos)
+      << by_name["fault_hang"].dump();
   // The tables are complete: one line per row, the ok row's figures present.
   EXPECT_EQ(count_lines(slurp(out / "comparison.csv")), rows.size() + 1);
   const std::string md = slurp(out / "comparison.md");
-  for (const char* status : {"| ok |", "| crashed |", "| failed |", "| timeout |"}) EXPECT_NE(md.find(status), std::string::npos) << status << "\n" << md;
+  for (const char* status : {"| ok |", "| crashed |", "| failed |", "| timeout |"})
+    EXPECT_NE(md.find(status), std::string::npos) << status << "\n" << md;
   EXPECT_TRUE(by_name["dynamic"].contains("penetration")) << by_name["dynamic"].dump();
 }
 
 TEST(Compare, InterruptStopsChildrenAndKeepsTheTables) {
   const fs::path dir = scratch("interrupt");
   const fs::path out = dir / "out";
-  const pid_t pid = spawn({"compare", kDamBreak.string(), "--boundaries", "all", "--out", out.string(), "--no-plots",
-                           "--set", "resolution.dx=0.1", "--set", "time.end=1000"},
+  const pid_t pid = spawn({"compare", kDamBreak.string(), "--boundaries", "all", "--out", out.string(), "--no-plots", "--set",
+                           "resolution.dx=0.1", "--set", "time.end=1000"},
                           dir / "stdout.txt", dir / "stderr.txt");
   ASSERT_GT(pid, 0);
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));
@@ -530,8 +541,8 @@ TEST(Compare, InterruptStopsChildrenAndKeepsTheTables) {
 TEST(Compare, RefineRunsEachPluginAtHalvedSpacings) {
   const fs::path dir = scratch("refine");
   const fs::path out = dir / "out";
-  const Result r = wallbench(concat({"compare", kDamBreak.string(), "--boundaries", "dynamic", "--out", out.string(),
-                                     "--no-plots", "--refine", "2"}, kTiny), dir);
+  const Result r = wallbench(
+      concat({"compare", kDamBreak.string(), "--boundaries", "dynamic", "--out", out.string(), "--no-plots", "--refine", "2"}, kTiny), dir);
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string csv = slurp(out / "refinement.csv");
   EXPECT_EQ(count_lines(csv), 3u) << csv;  // header + dx 0.1 + dx 0.05
@@ -561,15 +572,16 @@ TEST(Compare, ARefusedPairIsUnsupportedNotFailed) {
   const fs::path dir = scratch("unsupported");
   const json scenario = {
       {"name", "notch"},
-      {"container", {{"type", "polygon"},
-                     {"points", {{-0.6, 0.0}, {-0.1, 0.0}, {-0.1, 0.2}, {0.1, 0.2}, {0.1, 0.0}, {0.6, 0.0}, {0.6, 1.0}, {-0.6, 1.0}}}}},
+      {"container",
+       {{"type", "polygon"},
+        {"points", {{-0.6, 0.0}, {-0.1, 0.0}, {-0.1, 0.2}, {0.1, 0.2}, {0.1, 0.0}, {0.6, 0.0}, {0.6, 1.0}, {-0.6, 1.0}}}}},
       {"fluid", {{{"min", {-0.15, 0.45}}, {"max", {0.15, 0.75}}}}},
       {"resolution", {{"dx", 0.05}}},
       {"time", {{"end", 0.02}}}};
   const fs::path file = dir / "notch.json";
   std::ofstream(file) << scenario.dump(2);
-  const std::vector<std::string> args = {"compare", file.string(), "--boundaries", "dynamic,ghost_tangent", "--out",
-                                         (dir / "out").string(), "--no-plots"};
+  const std::vector<std::string> args = {"compare", file.string(),          "--boundaries", "dynamic,ghost_tangent",
+                                         "--out",   (dir / "out").string(), "--no-plots"};
   Result r = wallbench(concat(args, {"--junit", (dir / "run.xml").string(), "--write-baseline", (dir / "b.json").string()}), dir);
   ASSERT_EQ(r.code, 0) << r.err;
   const json rows = json::parse(slurp(dir / "out" / "comparison.json"));

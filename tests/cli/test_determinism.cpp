@@ -43,9 +43,9 @@ nlohmann::json figures(const fs::path& out) {
 
 fs::path run(const fs::path& dir, const std::string& plugin, int threads, const std::string& tag) {
   const auto out = dir / (plugin + "_" + std::to_string(threads) + tag);
-  const auto r = test::run_command(test::wallbench_cli() + " run " + test::source_dir() + "/experiments/dam_break.json" +
-                                   " --boundary " + plugin + " --threads " + std::to_string(threads) + " --quiet --out " +
-                                   out.string() + " --set resolution.dx=0.05 time.end=0.2 time.output_interval=0.1");
+  const auto r = test::run_command(test::wallbench_cli() + " run " + test::source_dir() + "/experiments/dam_break.json" + " --boundary " +
+                                   plugin + " --threads " + std::to_string(threads) + " --quiet --out " + out.string() +
+                                   " --set resolution.dx=0.05 time.end=0.2 time.output_interval=0.1");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   return out;
 }

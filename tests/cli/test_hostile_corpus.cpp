@@ -92,8 +92,8 @@ std::size_t count_of(const std::string& text, const std::string& what) {
 // A run bounded in time: `timeout` kills a hang after 60 s (exit 124) so that it fails here instead
 // of blocking the suite; the largest case is refused in well under a second.
 test::CommandResult run(const fs::path& scenario, const fs::path& out, const std::vector<std::string>& args) {
-  std::string command = "timeout -k 5 60 " + quoted(test::wallbench_cli()) + " run " + quoted(scenario.string()) +
-                        " --quiet --out " + quoted(out.string());
+  std::string command =
+      "timeout -k 5 60 " + quoted(test::wallbench_cli()) + " run " + quoted(scenario.string()) + " --quiet --out " + quoted(out.string());
   for (const auto& a : args) command += " " + quoted(a);
   return test::run_command(command);
 }
@@ -148,12 +148,12 @@ TEST_P(HostileCorpus, IsRefusedWithOneMessageNamingThePathAndExitCode2) {
   EXPECT_EQ(r.exit_code, 2) << why << r.output;
 
   const std::string path = spec["path"].get<std::string>();
-  const std::string where = spec.contains("where") ? c.fill(spec["where"].get<std::string>())
-                                                   : file.string() + ":" + (path.empty() ? "" : " " + path);
+  const std::string where =
+      spec.contains("where") ? c.fill(spec["where"].get<std::string>()) : file.string() + ":" + (path.empty() ? "" : " " + path);
   EXPECT_NE(r.output.find(where), std::string::npos) << why << "does not name '" << where << "':\n" << r.output;
   for (const auto& fragment : spec["expect"])
-    EXPECT_NE(r.output.find(fragment.get<std::string>()), std::string::npos)
-        << why << "lacks '" << fragment.get<std::string>() << "':\n" << r.output;
+    EXPECT_NE(r.output.find(fragment.get<std::string>()), std::string::npos) << why << "lacks '" << fragment.get<std::string>() << "':\n"
+                                                                             << r.output;
   EXPECT_NE(r.output.find("(fix: "), std::string::npos) << why << "says no fix:\n" << r.output;
 
   // One message, one line, the host's own words (no exception text of a library leaking through).
@@ -164,9 +164,9 @@ TEST_P(HostileCorpus, IsRefusedWithOneMessageNamingThePathAndExitCode2) {
   EXPECT_FALSE(fs::exists(out / "summary.json")) << why << "wrote a summary for input it should have refused";
 }
 
-INSTANTIATE_TEST_SUITE_P(BadInput, HostileCorpus, ::testing::ValuesIn(case_names()),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                           std::string id = fs::path(info.param).stem().string();
-                           std::replace_if(id.begin(), id.end(), [](char ch) { return !std::isalnum(static_cast<unsigned char>(ch)); }, '_');
-                           return id;
-                         });
+INSTANTIATE_TEST_SUITE_P(BadInput, HostileCorpus, ::testing::ValuesIn(case_names()), [](const ::testing::TestParamInfo<std::string>& info) {
+  std::string id = fs::path(info.param).stem().string();
+  std::replace_if(
+      id.begin(), id.end(), [](char ch) { return !std::isalnum(static_cast<unsigned char>(ch)); }, '_');
+  return id;
+});

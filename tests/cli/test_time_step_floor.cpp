@@ -46,7 +46,10 @@ TEST(TimeStepFloor, ACollapsingStepStopsTheRunAsDivergedWithItsParticles) {
   ASSERT_FALSE(ids.empty());
   EXPECT_LE(ids.size(), 10u);
   const long n = s.at("fluid_particles").get<long>();
-  for (long id : ids) { EXPECT_GE(id, 0); EXPECT_LT(id, n); }
+  for (long id : ids) {
+    EXPECT_GE(id, 0);
+    EXPECT_LT(id, n);
+  }
   // The message on stderr names the reason and the particles too.
   EXPECT_NE(r.output.find("particle ids:"), std::string::npos) << r.output;
   // The output is kept: the series up to the stop, ending in a whole row.

@@ -101,8 +101,8 @@ inline void check_bound(const std::string& name, const std::string& key, double 
   ASSERT_TRUE(std::isfinite(b.value)) << "no bound for '" << key << "' in tests/conformance/bounds.json (neither '" << name
                                       << "' nor 'default')";
   EXPECT_TRUE(std::isfinite(value)) << name << ": " << key << " is not finite";
-  EXPECT_LE(value, b.value) << name << ": " << key << " = " << value << " exceeds the bound " << b.value << " recorded for '"
-                            << b.source << "' in tests/conformance/bounds.json (command: " << command << ")";
+  EXPECT_LE(value, b.value) << name << ": " << key << " = " << value << " exceeds the bound " << b.value << " recorded for '" << b.source
+                            << "' in tests/conformance/bounds.json (command: " << command << ")";
 }
 
 // ---- running cases -----------------------------------------------------------------------------
@@ -117,8 +117,8 @@ inline void check_escape_bound(const std::string& name, const std::string& key, 
   if (promises && !open_finding)
     EXPECT_EQ(b.value, 0.0) << name << " promises non-penetration, so its bound for " << key << " must be 0 (bounds.json)";
   if (promises && open_finding)
-    std::cout << "[conformance] OPEN FINDING: " << name << " promises non-penetration but " << key << " is recorded at "
-              << b.value << " (tests/conformance/bounds.json)" << std::endl;
+    std::cout << "[conformance] OPEN FINDING: " << name << " promises non-penetration but " << key << " is recorded at " << b.value
+              << " (tests/conformance/bounds.json)" << std::endl;
   check_bound(name, key, escaped, command);
 }
 
@@ -134,9 +134,8 @@ struct CliRun {
 // discovered: its folder is passed with --plugin-path, which takes precedence) and reads summary.json.
 inline CliRun run_cli(const std::string& name, const fs::path& scenario, const fs::path& out, const std::vector<std::string>& sets) {
   CliRun r;
-  std::string cmd = quote(test::wallbench_cli()) + " run " + quote(scenario.string()) + " --boundary " + name +
-                    " --plugin-path " + quote(plugin(name)->path().parent_path().string()) + " --out " + quote(out.string()) +
-                    " --no-vtk --quiet --threads 1";
+  std::string cmd = quote(test::wallbench_cli()) + " run " + quote(scenario.string()) + " --boundary " + name + " --plugin-path " +
+                    quote(plugin(name)->path().parent_path().string()) + " --out " + quote(out.string()) + " --no-vtk --quiet --threads 1";
   for (const auto& s : sets) cmd += " --set " + quote(s);
   r.command = cmd;
   r.result = test::run_command(cmd);
@@ -168,15 +167,16 @@ class Workdir {
   explicit Workdir(const std::string& tag) : dir_(test::temp_dir("conformance_" + tag)) {}
   ~Workdir() {
     std::error_code ec;
-    if (!::testing::Test::HasFailure()) fs::remove_all(dir_, ec);
-    else std::cout << "[conformance] kept " << dir_ << " for inspection" << std::endl;
+    if (!::testing::Test::HasFailure())
+      fs::remove_all(dir_, ec);
+    else
+      std::cout << "[conformance] kept " << dir_ << " for inspection" << std::endl;
   }
   const fs::path& path() const { return dir_; }
 
  private:
   fs::path dir_;
 };
-
 
 // Runs one of the checks `wallbench check-plugin` runs (driver/src/conformance.cpp) on the
 // discovered library of `name`: every figure is recorded and must pass, every problem fails.

@@ -81,19 +81,26 @@ TEST_P(Conformance, ImpactCorner) { expect_check(name(), "impact_corner"); }
 TEST_P(Conformance, Symmetry) {
   Workdir wd(name() + "_symmetry");
   const double dx = 0.05;
-  const json sj = {
-      {"name", "catenary_center_collapse_conformance"},
-      {"description", "conformance: centred column collapse in the 2nP well, n = 36, alpha = beta = 1"},
-      {"container", {{"type", "catenary_well"}, {"alpha", 1.0}, {"beta", 1.0}, {"n", 36}, {"scale", 1.0},
-                     {"truncation_height", 2.0}, {"center_x", 0.0}, {"bottom_y", 0.0}}},
-      {"fluid", {{{"min", {-0.25, 0.0}}, {"max", {0.25, 1.0}}}}},
-      {"resolution", {{"dx", dx}, {"h_over_dx", 1.3}}},
-      {"physics", {{"rho0", 1000.0}, {"gravity", {0.0, -kG}}, {"kernel", "wendland_c2"}, {"alpha", 0.1}, {"beta", 0.0}}},
-      {"time", {{"end", 1.0}, {"cfl", 0.25}}},
-      {"boundary", {{"name", name()}}},
-      {"symmetric", true}};
+  const json sj = {{"name", "catenary_center_collapse_conformance"},
+                   {"description", "conformance: centred column collapse in the 2nP well, n = 36, alpha = beta = 1"},
+                   {"container",
+                    {{"type", "catenary_well"},
+                     {"alpha", 1.0},
+                     {"beta", 1.0},
+                     {"n", 36},
+                     {"scale", 1.0},
+                     {"truncation_height", 2.0},
+                     {"center_x", 0.0},
+                     {"bottom_y", 0.0}}},
+                   {"fluid", {{{"min", {-0.25, 0.0}}, {"max", {0.25, 1.0}}}}},
+                   {"resolution", {{"dx", dx}, {"h_over_dx", 1.3}}},
+                   {"physics", {{"rho0", 1000.0}, {"gravity", {0.0, -kG}}, {"kernel", "wendland_c2"}, {"alpha", 0.1}, {"beta", 0.0}}},
+                   {"time", {{"end", 1.0}, {"cfl", 0.25}}},
+                   {"boundary", {{"name", name()}}},
+                   {"symmetric", true}};
   const auto file = test::write_json(wd.path() / "symmetry.json", sj);
-  const std::string cmd = "in-process Simulation, <symmetry scenario of tests/conformance/test_conformance.cpp>, boundary " + name() + ", 1 thread";
+  const std::string cmd =
+      "in-process Simulation, <symmetry scenario of tests/conformance/test_conformance.cpp>, boundary " + name() + ", 1 thread";
   omp_set_num_threads(1);
   const Scenario s = load_scenario(file, {});
   Simulation sim(s, create_default(name(), s));
@@ -110,7 +117,10 @@ TEST_P(Conformance, Symmetry) {
     std::int64_t who = -1;
     for (const auto& [jd, q] : start) {
       const double d = std::hypot(q.first + pos.first, q.second - pos.second);
-      if (d < best) { best = d; who = jd; }
+      if (d < best) {
+        best = d;
+        who = jd;
+      }
     }
     ASSERT_LT(best, 1e-9 * dx) << "the initial lattice is not mirror-symmetric";
     partner[id] = who;
@@ -131,7 +141,9 @@ TEST_P(Conformance, Symmetry) {
 
   // Cloud symmetry: each particle's distance to the nearest mirrored particle (blind to swaps).
   // Pair symmetry: each particle against the mirror image of its initial partner (strict).
-  struct Asymmetry { double cloud_rms, cloud_max, pair_rms; };
+  struct Asymmetry {
+    double cloud_rms, cloud_max, pair_rms;
+  };
   auto asymmetry = [&]() {
     const auto& f = sim.fluid();
     std::map<std::int64_t, std::size_t> index;
@@ -241,9 +253,11 @@ TEST_P(Conformance, CheckpointResume) {
 TEST_P(Conformance, RotatedContainer) {
   const double dx = 0.05, deg = 30.0, c = std::cos(deg * M_PI / 180.0), sn = std::sin(deg * M_PI / 180.0);
   const double corner = corner_angle(1.0 + 0.5 * dx, 1.0 - 0.5 * dx, kImpactSpeed);
-  struct Launch { const char* label; double vx, vy; };
-  const Launch launches[] = {{"side", kImpactSpeed, 0.0},
-                             {"corner", kImpactSpeed * std::cos(corner), -kImpactSpeed * std::sin(corner)}};
+  struct Launch {
+    const char* label;
+    double vx, vy;
+  };
+  const Launch launches[] = {{"side", kImpactSpeed, 0.0}, {"corner", kImpactSpeed * std::cos(corner), -kImpactSpeed * std::sin(corner)}};
   omp_set_num_threads(1);
   Workdir wd(name() + "_rotated");
   double worst = 0.0;
@@ -278,8 +292,8 @@ TEST_P(Conformance, RotatedContainer) {
     }
     EXPECT_EQ(a.penetration().escaped_total, b.penetration().escaped_total) << l.label;
   }
-  const std::string cmd = "in-process Simulation, <impact_single and impact_corner in the impact box and rotated by 30 deg>, boundary " +
-                          name() + ", 1 thread";
+  const std::string cmd =
+      "in-process Simulation, <impact_single and impact_corner in the impact box and rotated by 30 deg>, boundary " + name() + ", 1 thread";
   check_bound(name(), "rotated_max_deviation_over_dx", worst, cmd);
 }
 
@@ -340,7 +354,8 @@ TEST(ConformanceDiscovery, FindsPluginsAndNoBrokenLibraries) {
   EXPECT_FALSE(host().plugins().empty()) << "no plugin found in " << WALLBENCH_PLUGIN_DIR;
   EXPECT_NO_THROW(host().find("dynamic", "conformance harness"));
   for (const auto& problem : host().problems()) ADD_FAILURE() << problem;
-  for (const auto& p : host().plugins()) std::cout << "[conformance] found " << p->info().name << " " << p->info().version << " at " << p->path() << std::endl;
+  for (const auto& p : host().plugins())
+    std::cout << "[conformance] found " << p->info().name << " " << p->info().version << " at " << p->path() << std::endl;
 }
 
 TEST(ConformanceDiscovery, BoundsFileIsReadable) {

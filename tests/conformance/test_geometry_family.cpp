@@ -219,8 +219,10 @@ TEST_P(RotationInvariance, TankFluidAndGravityTurnedTogether) {
     sum2 += d * d;
   }
   const double e0 = a.ledger().e0;
-  const std::string cmd = "in-process Simulation, <tilted_box_0_falling of tests/conformance/test_geometry_family.cpp, upright and turned by 30 deg, 0.6 s>, boundary " +
-                          plugin_name + ", 1 thread";
+  const std::string cmd =
+      "in-process Simulation, <tilted_box_0_falling of tests/conformance/test_geometry_family.cpp, upright and turned by 30 deg, 0.6 s>, "
+      "boundary " +
+      plugin_name + ", 1 thread";
   check_bound(plugin_name, "rotation_rms_deviation_over_dx", std::sqrt(sum2 / b.fluid().size()), cmd);
   check_bound(plugin_name, "rotation_max_deviation_over_dx", worst, cmd);
   check_bound(plugin_name, "rotation_kinetic_difference_rel", std::abs(a.ledger().kinetic - b.ledger().kinetic) / e0, cmd);

@@ -81,8 +81,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // The expected refusal of bad input (UnsupportedContainer included).
   } catch (const std::exception& e) {
     // abort() makes libFuzzer save the input as crash-* and print the stack of this frame.
-    std::fprintf(stderr, "scenario_fuzzer: load_scenario threw %s, not wallbench::InputError: %s\n",
-                 demangled(typeid(e).name()).c_str(), e.what());
+    std::fprintf(stderr, "scenario_fuzzer: load_scenario threw %s, not wallbench::InputError: %s\n", demangled(typeid(e).name()).c_str(),
+                 e.what());
     std::abort();
   } catch (...) {
     const std::type_info* type = abi::__cxa_current_exception_type();

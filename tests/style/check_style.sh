@@ -33,7 +33,7 @@ case $what in
     ;;
   self_contained)
     # A design card or a reference folder outside the repository, or an issue number.
-    pattern='DESIGN\.md|\.\./shared/|\b[Ii]ssues? #?[0-9]+\b|\b[Tt]asks? #?[0-9]+\b'
+    pattern='DESIGN\.md|\.\./shared/|"shared", *"reference"|shared/reference|\b[Ii]ssues? #?[0-9]+\b|\b[Tt]asks? #?[0-9]+\b'
     if grep -nIE "$pattern" -- "${all[@]}"; then
       echo "style: the lines above cite something outside the project (cite its docs/ or the literature instead)"
       exit 1

@@ -29,9 +29,7 @@ inline std::filesystem::path write_text(const std::filesystem::path& file, const
   return file;
 }
 
-inline std::filesystem::path write_json(const std::filesystem::path& file, const nlohmann::json& j) {
-  return write_text(file, j.dump(2));
-}
+inline std::filesystem::path write_json(const std::filesystem::path& file, const nlohmann::json& j) { return write_text(file, j.dump(2)); }
 
 struct CommandResult {
   int exit_code = -1;

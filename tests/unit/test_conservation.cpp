@@ -39,8 +39,7 @@ TEST(Conservation, LinearMomentumOfAFreeBlobToRoundOff) {
   double px0, py0, l0;
   sim.momentum(px0, py0, l0);
   double scale = 0;  // Σ m|v|: the size of the numbers being summed
-  for (std::size_t i = 0; i < sim.fluid().size(); ++i)
-    scale += sim.fluid().mass[i] * std::hypot(sim.fluid().vx[i], sim.fluid().vy[i]);
+  for (std::size_t i = 0; i < sim.fluid().size(); ++i) scale += sim.fluid().mass[i] * std::hypot(sim.fluid().vx[i], sim.fluid().vy[i]);
   while (sim.time() < 0.05) ASSERT_TRUE(sim.advance());
   ASSERT_GT(sim.steps(), 50);
   double px, py, l;
@@ -70,7 +69,7 @@ TEST(Conservation, EnergyOfASpinningBlobWithoutViscosityIsBoundedAndShrinksWithD
   RecordProperty("energy_drift_cfl_0.2", std::to_string(coarse));
   RecordProperty("energy_drift_cfl_0.1", std::to_string(fine));
   std::printf("energy drift (max |ΔE|/E0 over 0.1 s): cfl 0.2 -> %.3e, cfl 0.1 -> %.3e, ratio %.2f\n", coarse, fine, coarse / fine);
-  EXPECT_LT(coarse, 1e-3);      // bounded: far below the kinetic energy itself
+  EXPECT_LT(coarse, 1e-3);        // bounded: far below the kinetic energy itself
   EXPECT_GT(coarse / fine, 2.5);  // second order: ideal 4, first order would give 2
 }
 
@@ -81,7 +80,7 @@ TEST(Conservation, LedgerClosesWithViscosity) {
   while (sim.time() < 0.1) ASSERT_TRUE(sim.advance());
   sim.measure_energy();
   const auto& L = sim.ledger();
-  EXPECT_GT(L.dissipated, 1e-3 * L.e0);                   // viscosity did act
+  EXPECT_GT(L.dissipated, 1e-3 * L.e0);                    // viscosity did act
   EXPECT_LT(std::abs(L.residual()), 0.05 * L.dissipated);  // and the ledger accounts for it
 }
 
@@ -99,10 +98,10 @@ TEST(Conservation, LedgerClosesWithDeltaSph) {
     return sim.ledger();
   };
   const EnergyLedger off = run(0.0), on = run(0.1);
-  std::printf("D without delta %.4e, with delta %.4e; residual with delta %.3e (E0 %.4e)\n", off.dissipated, on.dissipated,
-              on.residual(), on.e0);
-  EXPECT_GT(on.dissipated, off.dissipated);                        // the diffusion did work on U
-  EXPECT_LT(std::abs(on.residual()), 0.05 * on.dissipated);        // and the ledger accounts for it
+  std::printf("D without delta %.4e, with delta %.4e; residual with delta %.3e (E0 %.4e)\n", off.dissipated, on.dissipated, on.residual(),
+              on.e0);
+  EXPECT_GT(on.dissipated, off.dissipated);                  // the diffusion did work on U
+  EXPECT_LT(std::abs(on.residual()), 0.05 * on.dissipated);  // and the ledger accounts for it
   EXPECT_LT(std::abs(on.residual()), 0.05 * (on.dissipated - off.dissipated) + std::abs(off.residual()) * 2.0);
 }
 
@@ -129,6 +128,6 @@ TEST(DeltaSph, FourtakasVariantLeavesAColumnAtRestUndiffused) {
   };
   const double published = diffusion("molteni_colagrossi"), corrected = diffusion("fourtakas");
   std::printf("max |drho/dt|_delta / scale: Molteni-Colagrossi %.3e, Fourtakas %.3e\n", published, corrected);
-  EXPECT_GT(published, 1e-2);    // the published form diffuses the column's own stratification
-  EXPECT_LT(corrected, 1e-9);    // the corrected one does not (round-off of ρ − ρ^H)
+  EXPECT_GT(published, 1e-2);  // the published form diffuses the column's own stratification
+  EXPECT_LT(corrected, 1e-9);  // the corrected one does not (round-off of ρ − ρ^H)
 }

@@ -16,8 +16,7 @@ namespace {
 std::set<std::string> gate_faces(const std::string& scenario, const std::vector<std::string>& sets = {}) {
   const Scenario s = load_scenario(std::filesystem::path(test::source_dir()) / "experiments" / scenario, sets);
   std::set<std::string> faces;
-  for (const auto& g : s.settle.gates)
-    faces.insert(std::to_string(g.block) + (g.axis == 0 ? ":x_" : ":y_") + (g.side > 0 ? "max" : "min"));
+  for (const auto& g : s.settle.gates) faces.insert(std::to_string(g.block) + (g.axis == 0 ? ":x_" : ":y_") + (g.side > 0 ? "max" : "min"));
   return faces;
 }
 
@@ -30,9 +29,7 @@ TEST(FairStartGates, DamBreakColumnIsGatedOnItsFreeSideOnly) {
   EXPECT_EQ(gate_faces("colagrossi_dam_break.json"), (std::set<std::string>{"0:x_max"}));
 }
 
-TEST(FairStartGates, TankAtRestHasNoGate) {
-  EXPECT_TRUE(gate_faces("hydrostatic.json").empty());
-}
+TEST(FairStartGates, TankAtRestHasNoGate) { EXPECT_TRUE(gate_faces("hydrostatic.json").empty()); }
 
 TEST(FairStartGates, CurvedWallWithinAQuarterWidthHoldsTheFace) {
   // The catenary column's left face is 0.023–0.054 m from the 2nP wall (< 0.25 × 0.5 m): held by

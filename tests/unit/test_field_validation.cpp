@@ -12,7 +12,7 @@ using namespace wallbench::field_validation;
 
 namespace {
 
-constexpr double kRho0 = 1000.0, kG = 9.81, kDx = 0.02, kSupport = 2 * 1.3 * kDx;   // 2h, h = 1.3 dx
+constexpr double kRho0 = 1000.0, kG = 9.81, kDx = 0.02, kSupport = 2 * 1.3 * kDx;  // 2h, h = 1.3 dx
 
 // The hydrostatic scenario's lattice: fluid [0, 2] × [0, 1] with particles at ((i + ½) dx, (j + ½) dx)
 // in a box [0, 2] × [0, 1.5]; clearance = distance to the nearest of the four walls.
@@ -46,12 +46,12 @@ HydrostaticInput resting_input(double mass) {
   in.x_min = 0.5;
   in.x_max = 1.5;
   in.wall_fx = 0.0;
-  in.wall_fy = mass * kG;   // the walls carry the weight
+  in.wall_fy = mass * kG;  // the walls carry the weight
   in.fluid_mass = mass;
   return in;
 }
 
-double exact_hydrostatic(double, double y) { return kRho0 * kG * (1.0 - y); }   // η = 1
+double exact_hydrostatic(double, double y) { return kRho0 * kG * (1.0 - y); }  // η = 1
 
 // Round-off bound for the fitted figures: p ~ 1e4 Pa summed over ~2000 particles in double
 // precision; relative errors of a few 1e-15 are expected, 1e-12 leaves three orders of margin.
@@ -60,8 +60,7 @@ constexpr double kRoundOff = 1e-12;
 using Curve = std::vector<std::pair<double, double>>;
 
 // The abscissae of Martin & Moyce (1952) table 2 (experiments/data/martin_moyce_1952_surge_n2_2.csv).
-const std::vector<double> kMartinMoyceT = {0.00, 0.41, 0.84, 1.19, 1.43, 1.63, 1.83, 1.98,
-                                           2.20, 2.32, 2.51, 2.65, 2.83, 2.98, 3.11, 3.33};
+const std::vector<double> kMartinMoyceT = {0.00, 0.41, 0.84, 1.19, 1.43, 1.63, 1.83, 1.98, 2.20, 2.32, 2.51, 2.65, 2.83, 2.98, 3.11, 3.33};
 
 template <class F>
 Curve sample_curve(F f, double t0, double t1, double step) {
@@ -87,7 +86,7 @@ TEST(HydrostaticField, ExactLatticeGivesZeroErrors) {
   const Lattice lat(exact_hydrostatic);
   const auto s = hydrostatic_field(lat.view(), resting_input(lat.mass));
   EXPECT_NEAR(s.free_surface_height, 1.0, 1e-12);
-  EXPECT_EQ(s.top_layer_particles, 50);   // x = 0.51 … 1.49 (i = 25 … 74) in the window [0.5, 1.5]
+  EXPECT_EQ(s.top_layer_particles, 50);  // x = 0.51 … 1.49 (i = 25 … 74) in the window [0.5, 1.5]
   EXPECT_NEAR(s.intercept_rel_error, 0.0, kRoundOff);
   EXPECT_NEAR(s.slope_rel_error, 0.0, kRoundOff);
   EXPECT_NEAR(s.interior_intercept, kRho0 * kG, kRoundOff * kRho0 * kG);
@@ -119,7 +118,7 @@ TEST(HydrostaticField, SteeperProfileGivesTenPercentSlopeError) {
   const Lattice lat([](double x, double y) { return 1.1 * exact_hydrostatic(x, y); });
   const auto s = hydrostatic_field(lat.view(), resting_input(lat.mass));
   EXPECT_NEAR(s.slope_rel_error, 0.10, kRoundOff);
-  EXPECT_NEAR(s.intercept_rel_error, 0.10, kRoundOff);   // p(0) = 1.1 ρ0 g η as well
+  EXPECT_NEAR(s.intercept_rel_error, 0.10, kRoundOff);  // p(0) = 1.1 ρ0 g η as well
   EXPECT_NEAR(s.near_wall_row_anomaly, 0.10, kRoundOff);
   EXPECT_NEAR(s.free_surface_height, 1.0, 1e-12);
 }
@@ -220,15 +219,23 @@ TEST(HydrostaticField, ViewRejectsArraysOfDifferentLength) {
 
 TEST(HydrostaticField, SummaryAveragesFiniteValuesAndWritesNull) {
   HydrostaticFieldSample s1, s2, s3;
-  s1.free_surface_height = 1.0;  s2.free_surface_height = 1.02;
-  s1.interior_intercept = 9800;  s2.interior_intercept = 9900;
-  s1.expected_intercept = 9810;  s2.expected_intercept = 10006.2;
-  s1.intercept_rel_error = -0.001; s2.intercept_rel_error = -0.0106;
-  s1.interior_slope = -9800;     s2.interior_slope = -9820;
+  s1.free_surface_height = 1.0;
+  s2.free_surface_height = 1.02;
+  s1.interior_intercept = 9800;
+  s2.interior_intercept = 9900;
+  s1.expected_intercept = 9810;
+  s2.expected_intercept = 10006.2;
+  s1.intercept_rel_error = -0.001;
+  s2.intercept_rel_error = -0.0106;
+  s1.interior_slope = -9800;
+  s2.interior_slope = -9820;
   s1.expected_slope = s2.expected_slope = -9810;
-  s1.slope_rel_error = -0.001;   s2.slope_rel_error = 0.001;
-  s1.wall_load_rel_error = 0.01; s2.wall_load_rel_error = -0.01;
-  s1.interior_samples = 100;     s2.interior_samples = 200;   // s3: all NaN, 0 samples
+  s1.slope_rel_error = -0.001;
+  s2.slope_rel_error = 0.001;
+  s1.wall_load_rel_error = 0.01;
+  s2.wall_load_rel_error = -0.01;
+  s1.interior_samples = 100;
+  s2.interior_samples = 200;  // s3: all NaN, 0 samples
   const auto j = summarise_hydrostatic({s1, s2, s3});
   EXPECT_DOUBLE_EQ(j.at("free_surface_height_m").get<double>(), 1.01);
   EXPECT_DOUBLE_EQ(j.at("interior_intercept_pa").get<double>(), 9850);
@@ -241,7 +248,7 @@ TEST(HydrostaticField, SummaryAveragesFiniteValuesAndWritesNull) {
   EXPECT_TRUE(j.at("near_wall_row_pressure_pa").is_null());
   EXPECT_TRUE(j.at("near_wall_row_expected_pa").is_null());
   EXPECT_TRUE(j.at("near_wall_row_anomaly").is_null());
-  EXPECT_DOUBLE_EQ(j.at("interior_samples").get<double>(), 100.0);   // (100 + 200 + 0)/3
+  EXPECT_DOUBLE_EQ(j.at("interior_samples").get<double>(), 100.0);  // (100 + 200 + 0)/3
   EXPECT_EQ(j.at("samples").get<int>(), 3);
   EXPECT_EQ(j.size(), 13u);
 
@@ -262,9 +269,9 @@ TEST(FrontFit, LinearCurveAheadByPointThree) {
   const auto f = fit_front(sim, ref, 3.0);
   EXPECT_NEAR(f.time_shift, 0.3, 0.002);
   EXPECT_LT(f.rms_shifted, 1e-6);
-  EXPECT_EQ(f.points, 14);           // T ≤ 3: 0.00 … 2.98
-  EXPECT_EQ(f.points_shifted, 13);   // T = 0 shifts to −0.3, before the simulated curve starts
-  EXPECT_NEAR(f.rms, 0.45, 1e-12);   // 1.5 × 0.3 at every point
+  EXPECT_EQ(f.points, 14);          // T ≤ 3: 0.00 … 2.98
+  EXPECT_EQ(f.points_shifted, 13);  // T = 0 shifts to −0.3, before the simulated curve starts
+  EXPECT_NEAR(f.rms, 0.45, 1e-12);  // 1.5 × 0.3 at every point
   EXPECT_NEAR(f.max, 0.45, 1e-12);
   EXPECT_NEAR(f.slope_sim, 1.5, 1e-9);
   EXPECT_NEAR(f.slope_ref, 1.5, 1e-9);
@@ -285,7 +292,10 @@ TEST(FrontFit, NonlinearCurveShiftIsRecovered) {
     const Curve ref = reference_on([](double t) { return 1.0 + 0.5 * t * t; });
     double sum_abs = 0, sum_sq = 0;
     for (const auto& [t, z] : ref)
-      if (t <= 3.0 && t - s0 >= 0.0) { sum_abs += t; sum_sq += t * t; }
+      if (t <= 3.0 && t - s0 >= 0.0) {
+        sum_abs += t;
+        sum_sq += t * t;
+      }
     const double tolerance = delta * delta / 8.0 * sum_abs / sum_sq + kShiftTolerance;
     const auto f = fit_front(sim, ref, 3.0);
     EXPECT_NEAR(f.time_shift, s0, tolerance) << "s0 = " << s0 << ", tolerance " << tolerance;
@@ -304,7 +314,7 @@ TEST(FrontFit, SlopeAtReferenceAbscissaeRemovesTheSamplingDifference) {
   const auto f = fit_front(sim, ref, 3.0);
   EXPECT_NEAR(f.time_shift, 0.0, 1e-6);
   EXPECT_NEAR(f.slope_sim_at_ref, f.slope_ref, 1e-6);
-  EXPECT_NEAR(f.slope_sim, 1.49, 1e-3);   // uniform on [0, 2.98]: slope of T²/2 is (0 + 2.98)/2
+  EXPECT_NEAR(f.slope_sim, 1.49, 1e-3);  // uniform on [0, 2.98]: slope of T²/2 is (0 + 2.98)/2
   EXPECT_GT(std::abs(f.slope_sim - f.slope_ref), 0.01);
 }
 
@@ -322,7 +332,7 @@ TEST(FrontFit, CompareCurveOfAnOffsetCurveIsTheOffset) {
     ASSERT_EQ(e.points, n);
     EXPECT_NEAR(e.rms, 0.2, 1e-12);
     EXPECT_NEAR(e.max, 0.2, 1e-12);
-    const auto f = fit_front(sim, ref, x_max);   // the front's unshifted figures are this comparison
+    const auto f = fit_front(sim, ref, x_max);  // the front's unshifted figures are this comparison
     EXPECT_EQ(f.rms, e.rms);
     EXPECT_EQ(f.points, e.points);
     // Shifted by the offset's time equivalent 0.2/1.5 the curves coincide.
@@ -339,7 +349,7 @@ TEST(FrontFit, TooFewPointsOrNoCurveGiveNaN) {
   EXPECT_TRUE(std::isnan(f.time_shift));
   EXPECT_TRUE(std::isnan(f.rms_shifted));
   EXPECT_EQ(f.points_shifted, 0);
-  EXPECT_NEAR(f.slope_ref, 1.0, 1e-12);   // a slope needs two points, not three
+  EXPECT_NEAR(f.slope_ref, 1.0, 1e-12);  // a slope needs two points, not three
 
   const auto none = fit_front({}, reference_on([](double t) { return t; }), 3.0);
   EXPECT_EQ(none.points, 0);

@@ -12,10 +12,10 @@
 #include "wallbench/errors.hpp"
 #include "wallbench/geometry/container.hpp"
 
+using nlohmann::json;
 using wallbench::InputError;
 using wallbench::geometry::Container;
 using wallbench::geometry::Point2;
-using nlohmann::json;
 
 namespace {
 
@@ -129,10 +129,10 @@ TEST(GeometryBox, MeasuresAndLowestHeight) {
   EXPECT_EQ(box->corners().size(), 4u);
   EXPECT_EQ(box->corners(95.0).size(), 0u);  // turning angles are 90°
   EXPECT_FALSE(box->catenary_shape().has_value());
-  EXPECT_DOUBLE_EQ(box->lowest_height({0.0, -9.81}), 0.5);   // min y
-  EXPECT_DOUBLE_EQ(box->lowest_height({-9.81, 0.0}), 1.0);   // gravity along −x: min x
-  EXPECT_DOUBLE_EQ(box->lowest_height({0.0, 9.81}), -1.5);   // gravity up: min of −y
-  EXPECT_DOUBLE_EQ(box->lowest_height({0.0, 0.0}), 0.0);     // no gravity: every height is 0
+  EXPECT_DOUBLE_EQ(box->lowest_height({0.0, -9.81}), 0.5);  // min y
+  EXPECT_DOUBLE_EQ(box->lowest_height({-9.81, 0.0}), 1.0);  // gravity along −x: min x
+  EXPECT_DOUBLE_EQ(box->lowest_height({0.0, 9.81}), -1.5);  // gravity up: min of −y
+  EXPECT_DOUBLE_EQ(box->lowest_height({0.0, 0.0}), 0.0);    // no gravity: every height is 0
 }
 
 // ---- box rotated by 30° about its lower-left corner ----------------------------------------------------
@@ -145,8 +145,8 @@ TEST(GeometryBox, RotatedBoxMatchesTheAnalyticBox) {
   std::uniform_real_distribution<double> ux(-1.0, 3.0), uy(-1.0, 2.0);
   int inside_count = 0;
   for (int k = 0; k < 2000; ++k) {
-    const Point2 l{ux(rng), uy(rng)};         // local (box-frame) point
-    const Point2 p = origin + rot(l, deg);    // world
+    const Point2 l{ux(rng), uy(rng)};       // local (box-frame) point
+    const Point2 p = origin + rot(l, deg);  // world
     const bool in = l.x > 0 && l.x < W && l.y > 0 && l.y < H;
     // Analytic signed distance and inward normal of the axis-aligned box in its own frame.
     double d;
@@ -284,8 +284,7 @@ TEST(GeometryJson, DefaultsAreFilledAndDescribeRoundTrips) {
     const auto a = Container::from_json(spec, "t");
     const auto b = Container::from_json(a->describe(), "t");
     ASSERT_EQ(a->vertices().size(), b->vertices().size()) << spec.dump();
-    for (std::size_t i = 0; i < a->vertices().size(); ++i)
-      expect_point(a->vertices()[i], b->vertices()[i], 0.0, spec.dump());
+    for (std::size_t i = 0; i < a->vertices().size(); ++i) expect_point(a->vertices()[i], b->vertices()[i], 0.0, spec.dump());
     EXPECT_EQ(a->kind(), b->kind());
   }
   const json cat = Container::from_json(json{{"type", "catenary_well"}}, "t")->describe();

@@ -146,8 +146,10 @@ TEST(GeometryCatenary, PolylineFollowsTheCurveWithFewThousandVertices) {
       max_seg = std::max(max_seg, (b - a).norm());
       if (a.y != 1.0) EXPECT_NEAR(a.y, s.height(a.x), 1e-15) << "vertex " << i << " off the curve";
     }
-    std::printf("[catenary n=%d] %zu vertices, max curve segment %.5f m, max turning %.5f rad, "
-                "polyline-curve deviation <= %.2e m\n", n, v.size(), max_seg, max_turn, deviation);
+    std::printf(
+        "[catenary n=%d] %zu vertices, max curve segment %.5f m, max turning %.5f rad, "
+        "polyline-curve deviation <= %.2e m\n",
+        n, v.size(), max_seg, max_turn, deviation);
     EXPECT_LE(v.size(), 4000u);
     EXPECT_LE(max_seg, s.scale / 500.0 * (1 + 1e-6));
     EXPECT_LE(deviation, s.scale / 2000.0);
@@ -200,8 +202,8 @@ TEST(GeometryCatenary, DistanceAndNormalMatchTheAnalyticCurve) {
           const Point2 p = s.to_world(l);
           const double d_ref = (analytic_inside(s, l) ? 1.0 : -1.0) * dist_closed(ref.pts, l);
           const auto wp = c->closest(p);
-          const std::string at = "n=" + std::to_string(n) + " rot=" + std::to_string(rot) +
-                                 " x0=" + std::to_string(x0) + " delta=" + std::to_string(delta);
+          const std::string at =
+              "n=" + std::to_string(n) + " rot=" + std::to_string(rot) + " x0=" + std::to_string(x0) + " delta=" + std::to_string(delta);
           EXPECT_NEAR(wp.distance, d_ref, tol_d) << at;
           EXPECT_NEAR(c->signed_distance(p), wp.distance, 0.0) << at;
           if (std::abs(d_ref) > tol_d) EXPECT_EQ(c->inside(p), d_ref > 0) << at;
@@ -220,8 +222,10 @@ TEST(GeometryCatenary, DistanceAndNormalMatchTheAnalyticCurve) {
         }
       }
       EXPECT_EQ(checked, 42);
-      std::printf("[catenary n=%d rot=%g] max |d - d_ref| %.2e m (tolerance %.2e = polyline %.2e + reference %.2e); "
-                  "max normal error %.4f rad (tolerance %.4f)\n", n, rot, worst_d, tol_d, dev, ref.deviation, worst_angle, max_turn);
+      std::printf(
+          "[catenary n=%d rot=%g] max |d - d_ref| %.2e m (tolerance %.2e = polyline %.2e + reference %.2e); "
+          "max normal error %.4f rad (tolerance %.4f)\n",
+          n, rot, worst_d, tol_d, dev, ref.deviation, worst_angle, max_turn);
     }
   }
 }
@@ -238,7 +242,7 @@ TEST(GeometryCatenary, InsideIsExactOnTheLongPolyline) {
     EXPECT_FALSE(c->inside({x, 0.0})) << x;
     EXPECT_TRUE(c->inside({x, tiny})) << x;
     EXPECT_FALSE(c->inside({x, -tiny})) << x;
-    EXPECT_FALSE(c->inside({x, 1.0})) << x;                       // on the lid
+    EXPECT_FALSE(c->inside({x, 1.0})) << x;                      // on the lid
     EXPECT_TRUE(c->inside({x, std::nextafter(1.0, 0.0)})) << x;  // just below it
     EXPECT_EQ(c->closest({x, 0.0}).distance, 0.0);
   }

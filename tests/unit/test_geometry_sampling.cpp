@@ -94,8 +94,7 @@ TEST(GeometrySampling, CatenaryArcLengthGapsStayBelowDeltaWhileEqualDxOpensHoles
     for (const auto& w : s) EXPECT_LE(w.spacing_next, kDelta * (1 + 1e-9));
     // The two lid corners are samples.
     int corners = 0;
-    for (const auto& w : s)
-      corners += std::abs(std::abs(w.point.x) - shape.half_width()) < 1e-15 && w.point.y == 1.0;
+    for (const auto& w : s) corners += std::abs(std::abs(w.point.x) - shape.half_width()) < 1e-15 && w.point.y == 1.0;
     EXPECT_EQ(corners, 2);
     // Interpolated normals on the curve follow the Frenet normal (−s, 1)/√(1+s²) (eqs. 5.14–5.15)
     // within the polyline's tangent turning per segment (≤ 0.005 rad by construction).
@@ -156,8 +155,7 @@ TEST(GeometrySampling, ArcLengthRefillPublishedAndExact) {
         EXPECT_LE(g, 1.05 * kDelta) << "n=" << n;
       } else if (g > 1.05 * kDelta) {
         EXPECT_GT(x_at, 0.0) << "the published recurrence overshoots only where |f'| grows (x > 0)";
-        std::printf("[sampling] n=%d published recurrence: largest gap starts at x = %.4f (f' = %.2f)\n", n, x_at,
-                    w.slope(x_at));
+        std::printf("[sampling] n=%d published recurrence: largest gap starts at x = %.4f (f' = %.2f)\n", n, x_at, w.slope(x_at));
       }
     }
   }

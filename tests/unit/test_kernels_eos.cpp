@@ -47,8 +47,7 @@ TEST(Kernels, LatticeSumIsNearOneAtTheDefaultSmoothingLength) {
   EXPECT_NEAR(lattice_sum(WendlandC2Kernel(2.0 * dx), dx), 1.0, 0.002);
   EXPECT_NEAR(lattice_sum(CubicSplineKernel(1.3 * dx), dx), 1.0, 0.001);
   EXPECT_NEAR(lattice_sum(CubicSplineKernel(2.0 * dx), dx), 1.0, 0.001);
-  EXPECT_LT(std::abs(lattice_sum(WendlandC2Kernel(2.0 * dx), dx) - 1.0),
-            std::abs(lattice_sum(WendlandC2Kernel(1.3 * dx), dx) - 1.0));
+  EXPECT_LT(std::abs(lattice_sum(WendlandC2Kernel(2.0 * dx), dx) - 1.0), std::abs(lattice_sum(WendlandC2Kernel(1.3 * dx), dx) - 1.0));
 }
 
 TEST(Kernels, DerivativeMatchesFiniteDifferenceAndVanishesAtSupport) {

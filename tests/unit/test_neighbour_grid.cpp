@@ -14,19 +14,21 @@ TEST(NeighbourGrid, MatchesBruteForceOnRandomParticles) {
   std::uniform_real_distribution<double> u(-1.0, 2.0);
   const std::size_t n = 3000;
   std::vector<double> x(n), y(n);
-  for (std::size_t i = 0; i < n; ++i) { x[i] = u(rng); y[i] = 0.5 * u(rng); }
+  for (std::size_t i = 0; i < n; ++i) {
+    x[i] = u(rng);
+    y[i] = 0.5 * u(rng);
+  }
   for (double radius : {0.05, 0.11}) {
     NeighbourGrid grid;
     grid.build(x.data(), y.data(), n, radius);
     std::size_t pairs_grid = 0, pairs_brute = 0;
     for (std::size_t i = 0; i < n; i += 7) {
       std::set<std::uint32_t> found, expected;
-      grid.for_each_neighbour(x[i], y[i], x.data(), y.data(), radius,
-                              [&](std::uint32_t j, double dx, double dy, double r2) {
-                                found.insert(j);
-                                EXPECT_DOUBLE_EQ(dx, x[i] - x[j]);
-                                EXPECT_DOUBLE_EQ(r2, dx * dx + dy * dy);
-                              });
+      grid.for_each_neighbour(x[i], y[i], x.data(), y.data(), radius, [&](std::uint32_t j, double dx, double dy, double r2) {
+        found.insert(j);
+        EXPECT_DOUBLE_EQ(dx, x[i] - x[j]);
+        EXPECT_DOUBLE_EQ(r2, dx * dx + dy * dy);
+      });
       for (std::size_t j = 0; j < n; ++j) {
         const double dx = x[i] - x[j], dy = y[i] - y[j];
         if (dx * dx + dy * dy < radius * radius) expected.insert(static_cast<std::uint32_t>(j));

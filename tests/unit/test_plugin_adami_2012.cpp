@@ -23,8 +23,12 @@ template <class F>
 void for_floor_middle(const WallParticles& w, double width, const Physics& ph, F&& f) {
   for (std::size_t b = 0; b < w.size(); ++b)
     if (w.y[b] < 0.0 && w.x[b] > 0.3 * width && w.x[b] < 0.7 * width) {
-      if (0.5 * ph.dx - w.y[b] < ph.kernel.support()) f(b);
-      else { EXPECT_EQ(w.p[b], ph.eos.background); EXPECT_EQ(w.rho[b], ph.eos.rho0); }
+      if (0.5 * ph.dx - w.y[b] < ph.kernel.support())
+        f(b);
+      else {
+        EXPECT_EQ(w.p[b], ph.eos.background);
+        EXPECT_EQ(w.rho[b], ph.eos.rho0);
+      }
     }
 }
 }  // namespace
@@ -50,8 +54,8 @@ TEST(Adami2012, LayersFillTheKernelSupport) {
 // neighbour set: Σ p_f W/ΣW = ρ0 g (H − ȳ) and the hydrostatic term adds ρ0 g (ȳ − y_w).
 TEST(Adami2012, ExtrapolatedPressureIsExactlyHydrostaticForUniformDensity) {
   const double H = 0.2, W = 0.4, g = 9.81;
-  auto c = test::make_wall_case(W, H, [](double, double) { return 1000.0; },
-                                [&](double, double y) { return 1000.0 * g * (H - y); });
+  auto c = test::make_wall_case(
+      W, H, [](double, double) { return 1000.0; }, [&](double, double y) { return 1000.0 * g * (H - y); });
   auto t = make();
   WallParticles w;
   t.setup(SetupContext{*c.box, c.ph, c.fluid}, w);
@@ -96,7 +100,8 @@ TEST(Adami2012, DensityInvertsTheEquationOfStateWithBackgroundPressure) {
   eos.c0 = 20.0;
   eos.background = 500.0;
   plugins::AdamiSums s;
-  s.w = 2.0; s.pw = 2.0 * 1500.0;   // mean fluid pressure 1500 Pa, no lever
+  s.w = 2.0;
+  s.pw = 2.0 * 1500.0;  // mean fluid pressure 1500 Pa, no lever
   const auto st = plugins::adami_wall_state(s, 0.0, -9.81, eos, false);
   EXPECT_DOUBLE_EQ(st.p, 1500.0);
   EXPECT_NEAR(eos.pressure(st.rho), 1500.0, 1e-9);

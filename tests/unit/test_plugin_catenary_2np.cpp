@@ -54,8 +54,15 @@ Physics physics(double dx) {
 
 FluidParticles one_particle(Point2 p, Point2 v, const Physics& ph) {
   FluidParticles f;
-  f.x = {p.x}; f.y = {p.y}; f.vx = {v.x}; f.vy = {v.y};
-  f.rho = {ph.eos.rho0}; f.p = {0.0}; f.c = {ph.eos.c0}; f.mass = {ph.fluid_mass}; f.id = {0};
+  f.x = {p.x};
+  f.y = {p.y};
+  f.vx = {v.x};
+  f.vy = {v.y};
+  f.rho = {ph.eos.rho0};
+  f.p = {0.0};
+  f.c = {ph.eos.c0};
+  f.mass = {ph.fluid_mass};
+  f.id = {0};
   return f;
 }
 
@@ -71,8 +78,8 @@ TEST(PluginCatenary2nP, RefillRecurrenceGapBound) {
       const auto published = cw::refill(s, delta, "published");
       const auto exact = cw::refill(s, delta, "exact");
       const double gm = cw::max_gap(s, mirrored), gp = cw::max_gap(s, published), ge = cw::max_gap(s, exact);
-      std::printf("[refill n=%d delta=%.2f] max gap / delta: mirrored %.4f (%zu pts), published %.4f (%zu), exact %.4f (%zu)\n",
-                  n, delta, gm / delta, mirrored.size(), gp / delta, published.size(), ge / delta, exact.size());
+      std::printf("[refill n=%d delta=%.2f] max gap / delta: mirrored %.4f (%zu pts), published %.4f (%zu), exact %.4f (%zu)\n", n, delta,
+                  gm / delta, mirrored.size(), gp / delta, published.size(), ge / delta, exact.size());
       EXPECT_LE(gm, 1.05 * delta) << "n = " << n;
       EXPECT_LE(ge, 1.05 * delta) << "n = " << n;
       // Ends on the curve's ends, ordered, symmetric.
@@ -113,9 +120,11 @@ TEST(PluginCatenary2nP, AnalyticNormalMatchesFiniteDifferenceNormal) {
   }
   // Eq. 5.15 as printed for n = 4 (with α): n = (−8βx⁷ sinh(βx⁸), α)/√(α² + 64β²x¹⁴ sinh²(βx⁸)).
   CatenaryWellShape s = well(4);
-  s.alpha = 2.0; s.beta = 0.7;
+  s.alpha = 2.0;
+  s.beta = 0.7;
   for (double x : {-1.0, -0.6, 0.3, 0.9}) {
-    const double sh = std::sinh(s.beta * std::pow(x, 8)), den = std::sqrt(s.alpha * s.alpha + 64 * s.beta * s.beta * std::pow(x, 14) * sh * sh);
+    const double sh = std::sinh(s.beta * std::pow(x, 8)),
+                 den = std::sqrt(s.alpha * s.alpha + 64 * s.beta * s.beta * std::pow(x, 14) * sh * sh);
     EXPECT_NEAR(s.normal_local(x).x, -8 * s.beta * std::pow(x, 7) * sh / den, 1e-15);
     EXPECT_NEAR(s.normal_local(x).y, s.alpha / den, 1e-15);
   }
@@ -184,14 +193,17 @@ TEST(PluginCatenary2nP, ConstraintReturnsOutsideParticleStrictlyInsideWithRestit
   const CatenaryWellShape s = well(36, 1.5, 0.0);
   const auto container = Container::catenary_well(s);
   const Physics ph = physics(0.02);
-  struct Case { Point2 local_p; Point2 v; };
+  struct Case {
+    Point2 local_p;
+    Point2 v;
+  };
   const double w = s.half_width();
   const double xw = 0.995;  // on the steep part of the right wall
   const Point2 nw = s.normal_local(xw);
   const std::vector<Case> cases = {
-      {{0.3, -0.004}, {0.4, -1.5}},                                          // through the bottom
-      {Point2{xw, s.height(xw)} - nw * 0.003, {2.0, 0.5}},                  // through the steep wall
-      {{-0.2, 1.5 + 0.002}, {0.3, 1.0}},                                     // through the lid
+      {{0.3, -0.004}, {0.4, -1.5}},                         // through the bottom
+      {Point2{xw, s.height(xw)} - nw * 0.003, {2.0, 0.5}},  // through the steep wall
+      {{-0.2, 1.5 + 0.002}, {0.3, 1.0}},                    // through the lid
   };
   for (std::size_t k = 0; k < cases.size(); ++k) {
     const auto& cs = cases[k];
@@ -201,7 +213,10 @@ TEST(PluginCatenary2nP, ConstraintReturnsOutsideParticleStrictlyInsideWithRestit
     FluidParticles f = one_particle({0.0, 0.5}, {0.0, 0.0}, ph);  // set up inside, then moved out
     WallParticles wall;
     plugin->setup({*container, ph, f}, wall);
-    f.x[0] = cs.local_p.x; f.y[0] = cs.local_p.y; f.vx[0] = cs.v.x; f.vy[0] = cs.v.y;
+    f.x[0] = cs.local_p.x;
+    f.y[0] = cs.local_p.y;
+    f.vx[0] = cs.v.x;
+    f.vy[0] = cs.v.y;
     const Point2 guess = s.to_local(container->closest(cs.local_p).point);
     const auto before = cw::nearest_local(s, cs.local_p, guess.x, w);
     StepContext ctx{*container, ph, 0.0, 1e-4, 0, nullptr};
@@ -231,7 +246,8 @@ TEST(PluginCatenary2nP, ConstraintReturnsOutsideParticleStrictlyInsideWithRestit
   plugin->setup({*container, ph, f}, wall);
   StepContext ctx{*container, ph, 0.0, 1e-4, 0, nullptr};
   plugin->constrain(ctx, f);
-  EXPECT_EQ(f.x[0], 0.1); EXPECT_EQ(f.vy[0], -2.0);
+  EXPECT_EQ(f.x[0], 0.1);
+  EXPECT_EQ(f.vy[0], -2.0);
   // Wall markers: on the analytic curve, with the analytic normals.
   for (std::size_t b = 0; b < wall.size(); ++b) {
     const Point2 l = s.to_local({wall.x[b], wall.y[b]});
@@ -289,13 +305,21 @@ TEST(PluginCatenary2nP, BoxContainerIsApproximatedByAFittedWellAndReported) {
     const CatenaryWellShape fit = [&] {
       CatenaryWellShape s;
       const auto& fs = j["fitted_shape"];
-      s.alpha = fs["alpha"]; s.beta = fs["beta"]; s.n = fs["n"]; s.scale = fs["scale"];
-      s.truncation_height = fs["truncation_height"]; s.center_x = fs["center_x"]; s.bottom_y = fs["bottom_y"];
+      s.alpha = fs["alpha"];
+      s.beta = fs["beta"];
+      s.n = fs["n"];
+      s.scale = fs["scale"];
+      s.truncation_height = fs["truncation_height"];
+      s.center_x = fs["center_x"];
+      s.bottom_y = fs["bottom_y"];
       s.rotation_deg = fs["rotation_deg"];
       return s;
     }();
     const Point2 out_p = fit.to_world({0.1, -0.003});
-    f.x[0] = out_p.x; f.y[0] = out_p.y; f.vx[0] = 0.0; f.vy[0] = -1.0;
+    f.x[0] = out_p.x;
+    f.y[0] = out_p.y;
+    f.vx[0] = 0.0;
+    f.vy[0] = -1.0;
     StepContext ctx{*box, ph, 0.0, 1e-4, 0, nullptr};
     plugin->constrain(ctx, f);
     EXPECT_TRUE(box->inside({f.x[0], f.y[0]}));
@@ -342,7 +366,11 @@ TEST(PluginCatenary2nP, FittedWellFrameIsUnrotatedForAVerticallySymmetricContain
   for (double deg : {15.0, 30.0}) {
     const auto box = Container::box(1.2, 1.0, {0.0, 0.0}, deg);
     EXPECT_NEAR(cw::fit_well(box->vertices(), g, 1.0, 1.0, 36).rotation_deg, deg, 1e-9) << deg;
-    EXPECT_FALSE([&] { bool s = true; cw::fit_frame_angle(box->vertices(), g, &s); return s; }()) << deg;
+    EXPECT_FALSE([&] {
+      bool s = true;
+      cw::fit_frame_angle(box->vertices(), g, &s);
+      return s;
+    }()) << deg;
   }
 }
 
@@ -354,12 +382,22 @@ TEST(PluginCatenary2nP, RefusesAContainerTheFittedWellDoesNotFitIn) {
   std::vector<Point2> circle;
   for (int k = 0; k < 96; ++k) circle.push_back({0.6 * std::cos(2 * M_PI * k / 96), 0.6 * std::sin(2 * M_PI * k / 96)});
   const double yj = 0.5 / std::tan(30.0 * M_PI / 180.0);
-  struct Case { const char* name; geometry::ContainerPtr c; Point2 fluid; const char* says; };
+  struct Case {
+    const char* name;
+    geometry::ContainerPtr c;
+    Point2 fluid;
+    const char* says;
+  };
   const std::vector<Case> cases = {
-      {"wedge_60", Container::polygon({{0.0, 0.0}, {0.5, yj}, {0.5, yj + 0.8}, {-0.5, yj + 0.8}, {-0.5, yj}}), {0.0, 0.6}, "outside the container"},
+      {"wedge_60",
+       Container::polygon({{0.0, 0.0}, {0.5, yj}, {0.5, yj + 0.8}, {-0.5, yj + 0.8}, {-0.5, yj}}),
+       {0.0, 0.6},
+       "outside the container"},
       {"circle", Container::polygon(circle), {0.0, 0.1}, "outside the container"},
-      {"notch", Container::polygon({{-0.6, 0.0}, {-0.1, 0.0}, {-0.1, 0.2}, {0.1, 0.2}, {0.1, 0.0}, {0.6, 0.0}, {0.6, 1.0}, {-0.6, 1.0}}),
-       {0.0, 0.5}, "outside the container"},  // the step holds the well's bottom: caught by its curve
+      {"notch",
+       Container::polygon({{-0.6, 0.0}, {-0.1, 0.0}, {-0.1, 0.2}, {0.1, 0.2}, {0.1, 0.0}, {0.6, 0.0}, {0.6, 1.0}, {-0.6, 1.0}}),
+       {0.0, 0.5},
+       "outside the container"},  // the step holds the well's bottom: caught by its curve
   };
   for (const auto& cs : cases) {
     std::shared_ptr<LoadedPlugin> keep;
@@ -392,7 +430,6 @@ TEST(PluginCatenary2nP, RefusesAContainerTheFittedWellDoesNotFitIn) {
   }
 }
 
-
 // The dissertation's purely geometric wall (strength 0: no force, only the specular confinement) on
 // the coarse dam break, 0.3 s, started as given (no settle: the test is about the ledger). A specular
 // return changes no energy, so the ledger must close as well as the force walls' does on the same
@@ -402,9 +439,9 @@ TEST(PluginCatenary2nP, RefusesAContainerTheFittedWellDoesNotFitIn) {
 // them), and with the fair start on it diverged at t = 0.16 s.
 TEST(PluginCatenary2nP, PurelyGeometricWallRunsTheDamBreakWithAClosedLedger) {
   const auto out = test::temp_dir("cat_geometric_dam_break");
-  const auto r = test::run_command(test::wallbench_cli() + " run " + test::source_dir() +
-                                   "/experiments/dam_break.json --boundary catenary_2np --out " + out.string() +
-                                   " --set resolution.dx=0.04 --set time.end=0.3 --set boundary.params.strength=0 --set settle.enabled=false --threads 1 --no-vtk");
+  const auto r = test::run_command(
+      test::wallbench_cli() + " run " + test::source_dir() + "/experiments/dam_break.json --boundary catenary_2np --out " + out.string() +
+      " --set resolution.dx=0.04 --set time.end=0.3 --set boundary.params.strength=0 --set settle.enabled=false --threads 1 --no-vtk");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   std::ifstream in(out / "summary.json");
   const auto j = nlohmann::json::parse(in);

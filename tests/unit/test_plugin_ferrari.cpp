@@ -22,18 +22,25 @@ struct Case {
 // A lattice at uniform pressure p filling the lower part of a box rotated by `deg`; wall terms evaluated.
 Case run(double deg, const nlohmann::json& params, double p, double vn = 0.0) {
   Case s;
-  s.ph.dx = 0.05; s.ph.h = 1.3 * s.ph.dx; s.ph.kernel.h = s.ph.h;
+  s.ph.dx = 0.05;
+  s.ph.h = 1.3 * s.ph.dx;
+  s.ph.kernel.h = s.ph.h;
   s.ph.fluid_mass = s.ph.eos.rho0 * s.ph.dx * s.ph.dx;
   const double c = std::cos(deg * M_PI / 180), sn = std::sin(deg * M_PI / 180);
   const double rho = s.ph.eos.density(p);
   for (int j = 0; j < 12; ++j)
     for (int i = 0; i < 20; ++i) {
       const double x = (i + 0.5) * s.ph.dx, y = (j + 0.5) * s.ph.dx;
-      s.fluid.x.push_back(c * x - sn * y); s.fluid.y.push_back(sn * x + c * y);
+      s.fluid.x.push_back(c * x - sn * y);
+      s.fluid.y.push_back(sn * x + c * y);
       // normal velocity vn along the bottom's inward normal (−vn: approaching)
-      s.fluid.vx.push_back(-sn * vn); s.fluid.vy.push_back(c * vn);
-      s.fluid.rho.push_back(rho); s.fluid.p.push_back(p); s.fluid.c.push_back(s.ph.eos.sound_speed(rho));
-      s.fluid.mass.push_back(s.ph.fluid_mass); s.fluid.id.push_back(static_cast<std::int64_t>(s.fluid.id.size()));
+      s.fluid.vx.push_back(-sn * vn);
+      s.fluid.vy.push_back(c * vn);
+      s.fluid.rho.push_back(rho);
+      s.fluid.p.push_back(p);
+      s.fluid.c.push_back(s.ph.eos.sound_speed(rho));
+      s.fluid.mass.push_back(s.ph.fluid_mass);
+      s.fluid.id.push_back(static_cast<std::int64_t>(s.fluid.id.size()));
     }
   const auto box = geometry::Container::box(1.0, 1.2, {0, 0}, deg);
   auto plugin = PluginHost::load(fs::path(WALLBENCH_PLUGIN_DIR) / "libwallbench_ferrari.so");

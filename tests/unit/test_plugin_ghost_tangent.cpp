@@ -29,10 +29,15 @@ Setup make(const geometry::Container& box, double deg, const nlohmann::json& par
   for (int j = 0; (j + 0.5) * s.ph.dx < H; ++j)
     for (int i = 0; (i + 0.5) * s.ph.dx < W; ++i) {
       const double x = (i + 0.5) * s.ph.dx, y = (j + 0.5) * s.ph.dx;
-      s.fluid.x.push_back(c * x - sn * y); s.fluid.y.push_back(sn * x + c * y);
-      s.fluid.vx.push_back(0.3); s.fluid.vy.push_back(-0.2);
-      s.fluid.rho.push_back(s.ph.eos.rho0); s.fluid.p.push_back(0); s.fluid.c.push_back(s.ph.eos.c0);
-      s.fluid.mass.push_back(s.ph.fluid_mass); s.fluid.id.push_back(id++);
+      s.fluid.x.push_back(c * x - sn * y);
+      s.fluid.y.push_back(sn * x + c * y);
+      s.fluid.vx.push_back(0.3);
+      s.fluid.vy.push_back(-0.2);
+      s.fluid.rho.push_back(s.ph.eos.rho0);
+      s.fluid.p.push_back(0);
+      s.fluid.c.push_back(s.ph.eos.c0);
+      s.fluid.mass.push_back(s.ph.fluid_mass);
+      s.fluid.id.push_back(id++);
     }
   auto plugin = PluginHost::load(fs::path(WALLBENCH_PLUGIN_DIR) / "libwallbench_ghost_tangent.so");
   auto t = plugin->create(ParameterSet::resolve(plugin->info().parameters, params, "test"));
@@ -57,7 +62,10 @@ double interior_sum(double dx, const Kernel& k) {
   return sum;
 }
 
-struct Rotated { double c, s; geometry::Point2 operator()(double x, double y) const { return {c * x - s * y, s * x + c * y}; } };
+struct Rotated {
+  double c, s;
+  geometry::Point2 operator()(double x, double y) const { return {c * x - s * y, s * x + c * y}; }
+};
 }  // namespace
 
 class GhostTangentCompleteness : public ::testing::TestWithParam<std::tuple<std::string, std::string, double>> {};
@@ -110,8 +118,13 @@ TEST(GhostTangent, GhostVelocityFreeSlipAndNoSlip) {
       if (std::abs(s.wall.ny[b] - 1.0) > 1e-12) continue;  // bottom wall ghosts (normal +y)
       EXPECT_NEAR(s.wall.y[b], -s.fluid.y[i], 1e-12);
       EXPECT_NEAR(s.wall.x[b], s.fluid.x[i], 1e-12);
-      if (slip == "free_slip") { EXPECT_DOUBLE_EQ(s.wall.vx[b], 0.3); EXPECT_DOUBLE_EQ(s.wall.vy[b], 0.2); }
-      else { EXPECT_DOUBLE_EQ(s.wall.vx[b], -0.3); EXPECT_DOUBLE_EQ(s.wall.vy[b], 0.2); }
+      if (slip == "free_slip") {
+        EXPECT_DOUBLE_EQ(s.wall.vx[b], 0.3);
+        EXPECT_DOUBLE_EQ(s.wall.vy[b], 0.2);
+      } else {
+        EXPECT_DOUBLE_EQ(s.wall.vx[b], -0.3);
+        EXPECT_DOUBLE_EQ(s.wall.vy[b], 0.2);
+      }
       EXPECT_DOUBLE_EQ(s.wall.rho[b], s.fluid.rho[i]);
     }
   }
@@ -144,9 +157,15 @@ TEST(GhostTangent, RunAwayReflectionReturnsAParticleAsItsOwnImage) {
       const std::size_t inside = s.fluid.size();
       auto add = [&](double x, double y, double vx, double vy) {  // box coordinates
         const auto p = R(x, y), v = R(vx, vy);
-        s.fluid.x.push_back(p.x); s.fluid.y.push_back(p.y); s.fluid.vx.push_back(v.x); s.fluid.vy.push_back(v.y);
-        s.fluid.rho.push_back(1000); s.fluid.p.push_back(0); s.fluid.c.push_back(s.ph.eos.c0);
-        s.fluid.mass.push_back(s.ph.fluid_mass); s.fluid.id.push_back(static_cast<std::int64_t>(s.fluid.size()));
+        s.fluid.x.push_back(p.x);
+        s.fluid.y.push_back(p.y);
+        s.fluid.vx.push_back(v.x);
+        s.fluid.vy.push_back(v.y);
+        s.fluid.rho.push_back(1000);
+        s.fluid.p.push_back(0);
+        s.fluid.c.push_back(s.ph.eos.c0);
+        s.fluid.mass.push_back(s.ph.fluid_mass);
+        s.fluid.id.push_back(static_cast<std::int64_t>(s.fluid.size()));
       };
       add(0.5, -0.002, 0.7, -0.4);    // 2 mm below the bottom, moving out
       add(1.003, 0.6, 0.3, 0.25);     // 3 mm right of the right wall
@@ -167,11 +186,15 @@ TEST(GhostTangent, RunAwayReflectionReturnsAParticleAsItsOwnImage) {
       };
       const double tol = 1e-12;
       auto p0 = local(inside), v0 = local_v(inside);
-      EXPECT_NEAR(p0.x, 0.5, tol); EXPECT_NEAR(p0.y, e * 0.002, tol);
-      EXPECT_NEAR(v0.x, 0.7, tol); EXPECT_NEAR(v0.y, e * 0.4, tol);
+      EXPECT_NEAR(p0.x, 0.5, tol);
+      EXPECT_NEAR(p0.y, e * 0.002, tol);
+      EXPECT_NEAR(v0.x, 0.7, tol);
+      EXPECT_NEAR(v0.y, e * 0.4, tol);
       auto p1 = local(inside + 1), v1 = local_v(inside + 1);
-      EXPECT_NEAR(p1.x, 1.0 - e * 0.003, tol); EXPECT_NEAR(p1.y, 0.6, tol);
-      EXPECT_NEAR(v1.x, -e * 0.3, tol); EXPECT_NEAR(v1.y, 0.25, tol);
+      EXPECT_NEAR(p1.x, 1.0 - e * 0.003, tol);
+      EXPECT_NEAR(p1.y, 0.6, tol);
+      EXPECT_NEAR(v1.x, -e * 0.3, tol);
+      EXPECT_NEAR(v1.y, 0.25, tol);
       auto p2 = local(inside + 2), v2 = local_v(inside + 2);
       EXPECT_TRUE(box->inside({s.fluid.x[inside + 2], s.fluid.y[inside + 2]})) << p2.x << " " << p2.y;
       EXPECT_LT(v2.x, 0.0);

@@ -28,7 +28,8 @@ TEST(PluginHost, LoadsDynamicAndReportsItsInfo) {
   EXPECT_NE(plugin->info().reference.find("Crespo"), std::string::npos);
   EXPECT_FALSE(plugin->info().parameters.empty());
   const auto j = plugin->describe();
-  for (const char* key : {"name", "version", "api_version", "summary", "reference", "path", "parameters"}) EXPECT_TRUE(j.contains(key)) << key;
+  for (const char* key : {"name", "version", "api_version", "summary", "reference", "path", "parameters"})
+    EXPECT_TRUE(j.contains(key)) << key;
 }
 
 TEST(PluginHost, RefusesAWrongApiVersionBeforeCallingTheFactory) {
@@ -116,5 +117,5 @@ TEST(PluginHost, ObjectsKeepTheLibraryLoaded) {
     treatment = plugin->create(ParameterSet::defaults(plugin->info().parameters));
   }  // the LoadedPlugin is gone; the object's deleter still holds the library
   EXPECT_EQ(treatment->stages() & kStageWallParticles, kStageWallParticles);  // a virtual call into the library
-  treatment.reset();  // destroyed first, then the library reference drops
+  treatment.reset();                                                          // destroyed first, then the library reference drops
 }

@@ -11,9 +11,9 @@ using plugins::LennardJones;
 
 TEST(PluginLennardJones, ZeroAtTheCutOffRepulsiveBelowNothingBeyond) {
   const double r0 = 0.02, D = 49.05, p1 = 12, p2 = 4;
-  EXPECT_DOUBLE_EQ(LennardJones::factor(r0, r0, D, p1, p2), 0.0);           // bracket vanishes at r0
-  EXPECT_EQ(LennardJones::factor(1.0001 * r0, r0, D, p1, p2), 0.0);        // cut off beyond r0
-  EXPECT_EQ(LennardJones::factor(0.0, r0, D, p1, p2), 0.0);                // no direction: no force
+  EXPECT_DOUBLE_EQ(LennardJones::factor(r0, r0, D, p1, p2), 0.0);    // bracket vanishes at r0
+  EXPECT_EQ(LennardJones::factor(1.0001 * r0, r0, D, p1, p2), 0.0);  // cut off beyond r0
+  EXPECT_EQ(LennardJones::factor(0.0, r0, D, p1, p2), 0.0);          // no direction: no force
   for (double s : {0.3, 0.5, 0.8, 0.95, 0.999}) EXPECT_GT(LennardJones::factor(s * r0, r0, D, p1, p2), 0.0) << s;
   // Continuity at the cut-off: the force tends to 0 as r -> r0 from below.
   EXPECT_LT(LennardJones::factor((1 - 1e-9) * r0, r0, D, p1, p2) * r0, 1e-6 * D / r0);

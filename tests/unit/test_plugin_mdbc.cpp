@@ -55,8 +55,7 @@ TEST(Mdbc, CorrectedInterpolationReproducesALinearFieldExactly) {
   for (const auto& [px, py] : {std::pair{0.2, 0.1}, std::pair{0.2, 0.011}, std::pair{0.013, 0.017}}) {
     plugins::MdbcSums s;
     c.ph.kernel.visit([&](const auto& kernel) {
-      c.grid.for_each_neighbour(px, py, c.fluid.x.data(), c.fluid.y.data(), support,
-                                [&](std::uint32_t j, double rx, double ry, double r2) {
+      c.grid.for_each_neighbour(px, py, c.fluid.x.data(), c.fluid.y.data(), support, [&](std::uint32_t j, double rx, double ry, double r2) {
         const double r = std::sqrt(r2), w = kernel.w(r), fr = r > 0 ? kernel.dw_dr_over_r(r) : 0.0;
         const double v = c.fluid.mass[j] / c.fluid.rho[j], m = c.fluid.mass[j];
         const Eigen::Vector3d row(1.0, -rx, -ry);
@@ -80,9 +79,7 @@ TEST(Mdbc, IllConditionedMatrixFallsBackToShepard) {
   plugins::MdbcSums s;
   const double v = 4e-4, rho_f = 1012.0, w = 50.0, fr = -3000.0;
   const Eigen::Vector2d d(0.01, 0.02), gw = -d * fr;  // d = x_f − x_g, ∇W = (x_g − x_f) W′/r
-  s.a << v * w, v * d(0) * w, v * d(1) * w,
-         v * gw(0), v * d(0) * gw(0), v * d(1) * gw(0),
-         v * gw(1), v * d(0) * gw(1), v * d(1) * gw(1);
+  s.a << v * w, v * d(0) * w, v * d(1) * w, v * gw(0), v * d(0) * gw(0), v * d(1) * gw(0), v * gw(1), v * d(0) * gw(1), v * d(1) * gw(1);
   s.rhs << v * rho_f * w, v * rho_f * gw(0), v * rho_f * gw(1);
   EXPECT_LT(std::abs(s.a.determinant()), 1e-12);
   const auto g = plugins::mdbc_ghost_value(s, 1e-3, 1000.0);
@@ -91,7 +88,7 @@ TEST(Mdbc, IllConditionedMatrixFallsBackToShepard) {
   EXPECT_EQ(g.gradient.norm(), 0.0);
   // A well-conditioned matrix below a (deliberately high) threshold also falls back.
   plugins::MdbcSums id;
-  id.a = Eigen::Matrix3d::Identity() * 0.5;   // det 0.125
+  id.a = Eigen::Matrix3d::Identity() * 0.5;  // det 0.125
   id.rhs << 1001.0, 3.0, 4.0;
   EXPECT_EQ(plugins::mdbc_ghost_value(id, 0.2, 1000.0).order, MdbcGhostValue::Order::shepard);
   EXPECT_EQ(plugins::mdbc_ghost_value(id, 0.1, 1000.0).order, MdbcGhostValue::Order::first);

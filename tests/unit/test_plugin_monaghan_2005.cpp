@@ -23,11 +23,12 @@ TEST(PluginMonaghan2005, ChiIsAHatThatSumsToOneBetweenNeighbours) {
   EXPECT_DOUBLE_EQ(Monaghan2005::chi(0.0, dp), 1.0);
   EXPECT_DOUBLE_EQ(Monaghan2005::chi(dp, dp), 0.0);
   EXPECT_EQ(Monaghan2005::chi(1.01 * dp, dp), 0.0);
-  for (double s = 0.0; s <= 1.0; s += 0.05) EXPECT_NEAR(Monaghan2005::chi(s * dp, dp) + Monaghan2005::chi((s - 1.0) * dp, dp), 1.0, 1e-14) << s;
+  for (double s = 0.0; s <= 1.0; s += 0.05)
+    EXPECT_NEAR(Monaghan2005::chi(s * dp, dp) + Monaghan2005::chi((s - 1.0) * dp, dp), 1.0, 1e-14) << s;
 }
 
 TEST(PluginMonaghan2005, GammaIsGuardedAtAndBehindTheWall) {
-  EXPECT_EQ(Monaghan2005::Gamma(0.0, 0.026, 39.24), 0.0);   // PySPH: β/y before the q test → NaN at y = 0
+  EXPECT_EQ(Monaghan2005::Gamma(0.0, 0.026, 39.24), 0.0);  // PySPH: β/y before the q test → NaN at y = 0
   EXPECT_EQ(Monaghan2005::Gamma(-1e-3, 0.026, 39.24), 0.0);
   EXPECT_DOUBLE_EQ(Monaghan2005::Gamma(0.01, 0.026, 39.24), 39.24 / 0.01 * (2.0 / 3.0));
 }
@@ -100,8 +101,8 @@ TEST(PluginMonaghan2005, AReentrantCornerPushesLikeTheWallTheParticleFacesNotAlo
   // Γ ∝ 1/y is singular there. The wall a particle beside the step faces is the step's side, so the
   // force must be the flat-wall one: ½ Γ(y) along the side's normal, the hats of the corner and its
   // neighbour summing to 1. In the fan above the corner the corner point is the nearest wall point.
-  const auto notch = geometry::Container::polygon({{-0.6, 0.0}, {-0.1, 0.0}, {-0.1, 0.2}, {0.1, 0.2}, {0.1, 0.0},
-                                                   {0.6, 0.0}, {0.6, 1.0}, {-0.6, 1.0}});
+  const auto notch =
+      geometry::Container::polygon({{-0.6, 0.0}, {-0.1, 0.0}, {-0.1, 0.2}, {0.1, 0.2}, {0.1, 0.0}, {0.6, 0.0}, {0.6, 1.0}, {-0.6, 1.0}});
   test::WallForceProbe probe("monaghan_2005", nullptr, notch);
   const auto& ph = probe.physics();
   const double beta = 0.02 * ph.eos.c0 * ph.eos.c0, dx = ph.dx;

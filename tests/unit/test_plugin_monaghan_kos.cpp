@@ -14,9 +14,12 @@ TEST(PluginMonaghanKos, PiProfileSumsToOneBetweenNeighboursThePublishedTwoPiDoes
   const double db = 0.02;
   for (double s = 0.0; s <= 1.0; s += 0.05) {
     // [DERIVED] P(ξ) + P(Δb − ξ) = 1 for the SPHysics π form.
-    EXPECT_NEAR(MonaghanKos::profile(Profile::sphysics_pi, s * db, db) + MonaghanKos::profile(Profile::sphysics_pi, (s - 1.0) * db, db), 1.0, 1e-14) << s;
+    EXPECT_NEAR(MonaghanKos::profile(Profile::sphysics_pi, s * db, db) + MonaghanKos::profile(Profile::sphysics_pi, (s - 1.0) * db, db),
+                1.0, 1e-14)
+        << s;
     // Published 2π form (support Δb/2): the sum is ½[1 + cos(2πξ/Δb)].
-    const double sum2 = MonaghanKos::profile(Profile::published_2pi, s * db, db) + MonaghanKos::profile(Profile::published_2pi, (s - 1.0) * db, db);
+    const double sum2 =
+        MonaghanKos::profile(Profile::published_2pi, s * db, db) + MonaghanKos::profile(Profile::published_2pi, (s - 1.0) * db, db);
     const double a = std::min(s, 1.0 - s);
     EXPECT_NEAR(sum2, 0.5 * (1.0 + std::cos(2.0 * M_PI * a)), 1e-14) << s;
   }
@@ -34,17 +37,17 @@ TEST(PluginMonaghanKos, NormalProfileOnlyInFrontOfTheWallAndWithinTwoH) {
 }
 
 TEST(PluginMonaghanKos, DepthAndVelocityCorrectionsAsInTheGuide) {
-  EXPECT_DOUBLE_EQ(MonaghanKos::eps_depth(0.5, 2.0, 0.02), 0.02);            // above h0
-  EXPECT_DOUBLE_EQ(MonaghanKos::eps_depth(-1.0, 2.0, 0.02), 0.52);           // |z/h0| + 0.02
-  EXPECT_DOUBLE_EQ(MonaghanKos::eps_depth(-2.5, 2.0, 0.02), 1.0);            // below the bed
+  EXPECT_DOUBLE_EQ(MonaghanKos::eps_depth(0.5, 2.0, 0.02), 0.02);   // above h0
+  EXPECT_DOUBLE_EQ(MonaghanKos::eps_depth(-1.0, 2.0, 0.02), 0.52);  // |z/h0| + 0.02
+  EXPECT_DOUBLE_EQ(MonaghanKos::eps_depth(-2.5, 2.0, 0.02), 1.0);   // below the bed
   // A tank bottom at exactly z = −h0 gets the published 1 + eps_min, and so does one that round-off
   // (a turned tank's elevations) puts a few 10⁻¹⁶ m off it, on either side of the jump.
   EXPECT_DOUBLE_EQ(MonaghanKos::eps_depth(-2.0, 2.0, 0.02), 1.02);
   EXPECT_DOUBLE_EQ(MonaghanKos::eps_depth(-2.0 * (1 + 4e-16), 2.0, 0.02), 1.02);
   EXPECT_DOUBLE_EQ(MonaghanKos::eps_depth(-2.0 * (1 - 4e-16), 2.0, 0.02), 1.02);
-  EXPECT_DOUBLE_EQ(MonaghanKos::eps_velocity(1.0, 40.0, 20.0), 0.0);         // separating
-  EXPECT_DOUBLE_EQ(MonaghanKos::eps_velocity(-1.0, 40.0, 20.0), 0.5);        // 20|u⊥|/c0
-  EXPECT_DOUBLE_EQ(MonaghanKos::eps_velocity(-3.0, 40.0, 20.0), 1.0);        // capped
+  EXPECT_DOUBLE_EQ(MonaghanKos::eps_velocity(1.0, 40.0, 20.0), 0.0);   // separating
+  EXPECT_DOUBLE_EQ(MonaghanKos::eps_velocity(-1.0, 40.0, 20.0), 0.5);  // 20|u⊥|/c0
+  EXPECT_DOUBLE_EQ(MonaghanKos::eps_velocity(-3.0, 40.0, 20.0), 1.0);  // capped
 }
 
 TEST(PluginMonaghanKos, PushesAlongTheInwardNormalOfARotatedWall) {

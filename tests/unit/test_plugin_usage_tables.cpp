@@ -19,7 +19,10 @@ std::string header_usage_table(const fs::path& header) {
   std::string line, table;
   bool in_usage = false;
   while (std::getline(in, line)) {
-    if (line == "Usage") { in_usage = true; continue; }
+    if (line == "Usage") {
+      in_usage = true;
+      continue;
+    }
     if (!in_usage) continue;
     if (line.rfind("    |", 0) != 0) break;
     table += line.substr(4) + "\n";

@@ -78,14 +78,13 @@ TEST(PressureSensorFace, LinearFieldFaceAverageIsExactOnALatticeSymmetricCentre)
   const double a = 2.0e4, b = -9810.0;
   const Lattice L(40, 60, kDx, 2.0 * 1.3 * kDx, [&](double, double y) { return a + b * y; });
   const double wall_x = 40 * kDx;
-  for (double y0 : {0.255, 0.30, 0.305}) {           // on a row, between rows, on a row
+  for (double y0 : {0.255, 0.30, 0.305}) {  // on a row, between rows, on a row
     for (int n : {1, 2, 5, 8}) {
       for (double length : {0.0045, 0.02, 0.05}) {
         const auto s = face({wall_x, y0}, length, n, kRadius);
         const auto r = face_average(s, {0.0, 1.0}, L.view(), Kernel::Type::wendland_c2);
         EXPECT_EQ(r.wet_points, n);
-        EXPECT_NEAR(r.value, a + b * y0, 1e-12 * (std::abs(a) + std::abs(b) * 0.6))
-            << "y0 " << y0 << " n " << n << " L " << length;
+        EXPECT_NEAR(r.value, a + b * y0, 1e-12 * (std::abs(a) + std::abs(b) * 0.6)) << "y0 " << y0 << " n " << n << " L " << length;
       }
     }
   }
@@ -113,7 +112,8 @@ TEST(PressureSensorFace, LinearFieldAtAnArbitraryCentreIsWithinTheLatticeMomentE
     const double v = face_average(s, {0.0, 1.0}, L.view(), Kernel::Type::wendland_c2).value;
     EXPECT_NEAR(v, a + b * y0, 0.01 * b * kDx) << "y0 " << y0;
     const auto one = face({wall_x, y0}, 0.0, 1, kRadius);
-    worst_point = std::max(worst_point, std::abs(face_average(one, {0.0, 1.0}, L.view(), Kernel::Type::wendland_c2).value - b * y0) / (b * kDx));
+    worst_point =
+        std::max(worst_point, std::abs(face_average(one, {0.0, 1.0}, L.view(), Kernel::Type::wendland_c2).value - b * y0) / (b * kDx));
   }
   EXPECT_LT(worst_point, 0.01);
   std::printf("  largest single-point centroid offset: %.2e dx\n", worst_point);
@@ -168,8 +168,10 @@ TEST(PressureSensorFace, ShepardWithTheGridMatchesBruteForce) {
         den += w;
       }
       const double got = shepard_pressure(L.view(), Kernel::Type::wendland_c2, px, py, radius);
-      if (den > 0) EXPECT_NEAR(got, num / den, 1e-9 * std::abs(num / den));
-      else EXPECT_TRUE(std::isnan(got));
+      if (den > 0)
+        EXPECT_NEAR(got, num / den, 1e-9 * std::abs(num / den));
+      else
+        EXPECT_TRUE(std::isnan(got));
     }
   }
 }
@@ -198,7 +200,10 @@ TEST(SensorSampler, BoxCarOfASineIsTheAnalyticWindowMean) {
   SensorSampler s(rate);
   double t = 0.0;
   s.add(t, C);
-  while (t < 0.1) { t += u(rng); s.add(t, C + A * std::sin(omega * t)); }
+  while (t < 0.1) {
+    t += u(rng);
+    s.add(t, C + A * std::sin(omega * t));
+  }
   const auto& out = s.samples();
   ASSERT_EQ(out.size(), static_cast<std::size_t>(std::floor(t / period)));  // the open last window is not emitted
   const double tol = A * omega * omega * dt_max * dt_max / 8.0;
@@ -214,7 +219,10 @@ TEST(SensorSampler, BoxCarOfASineIsTheAnalyticWindowMean) {
 TEST(SensorSampler, WindowsShorterThanAStepInterpolateALinearSignalExactly) {
   const double c = 2.0, slope = -40.0, rate = 20000.0;
   SensorSampler s(rate);
-  for (int k = 0; k <= 101; ++k) { const double t = k * 1.3e-4; s.add(t, c + slope * t); }
+  for (int k = 0; k <= 101; ++k) {
+    const double t = k * 1.3e-4;
+    s.add(t, c + slope * t);
+  }
   const auto& out = s.samples();
   ASSERT_EQ(out.size(), 262u);  // floor(101·1.3e-4 s · 20 kHz) = floor(262.6)
   for (std::size_t k = 0; k < out.size(); ++k) {
@@ -228,9 +236,9 @@ TEST(SensorSampler, NonFiniteValuesLeaveGaps) {
   SensorSampler s(10.0);  // windows of 0.1 s
   s.add(0.00, 1.0);
   s.add(0.05, 1.0);
-  s.add(0.10, NAN);       // [0.05, 0.1] uncovered: window 0 is the mean over [0, 0.05]
-  s.add(0.25, NAN);       // window 1 [0.1, 0.2) entirely uncovered: not emitted
-  s.add(0.30, 4.0);       // [0.25, 0.3] uncovered
+  s.add(0.10, NAN);  // [0.05, 0.1] uncovered: window 0 is the mean over [0, 0.05]
+  s.add(0.25, NAN);  // window 1 [0.1, 0.2) entirely uncovered: not emitted
+  s.add(0.30, 4.0);  // [0.25, 0.3] uncovered
   s.add(0.40, 4.0);
   ASSERT_EQ(s.samples().size(), 2u);
   EXPECT_NEAR(s.samples()[0].t, 0.05, 1e-15);
@@ -250,7 +258,7 @@ std::vector<std::pair<double, double>> synthetic_reference() {
   for (double T = 0.0; T < 2.45; T += 0.1) r.emplace_back(T, 0.01);
   r.emplace_back(2.45, 0.02);
   r.emplace_back(2.50, 0.60);
-  r.emplace_back(2.55, 1.40);   // first peak
+  r.emplace_back(2.55, 1.40);  // first peak
   r.emplace_back(2.65, 1.10);
   r.emplace_back(2.80, 0.80);
   for (double T = 3.0; T < 5.9; T += 0.2) r.emplace_back(T, 0.55);
@@ -299,7 +307,10 @@ TEST(SensorScoreTest, ScaledSignalGivesThePredictedRms) {
   double sum2 = 0;
   int n = 0;
   for (const auto& [T, y] : ref)
-    if (T >= 2.0 && T <= 7.0) { sum2 += y * y; ++n; }
+    if (T >= 2.0 && T <= 7.0) {
+      sum2 += y * y;
+      ++n;
+    }
   const auto sc = score_sensor(as_signal(ref, 1.2, 0.0), ref, kRhoGH, kSqrtGH, {2.0, 7.0});
   EXPECT_EQ(sc.points, n);
   EXPECT_NEAR(sc.rms_error_over_rhogH, 0.2 * std::sqrt(sum2 / n), 1e-12);
@@ -355,9 +366,7 @@ TEST(ReadSensor, DefaultsAndTheFacePointRule) {
   EXPECT_FALSE(s.reference.enabled);
   EXPECT_EQ(s.resolved.at("face_points"), 1);
   // face_points = ceil(2L/dx): spacing L/n ≤ dx/2.
-  auto n = [](double L, double dx) {
-    return read_sensor(json{{"point", {0, 0}}, {"face_length", L}}, "w", 0.02, dx, "P").face_points;
-  };
+  auto n = [](double L, double dx) { return read_sensor(json{{"point", {0, 0}}, {"face_length", L}}, "w", 0.02, dx, "P").face_points; };
   EXPECT_EQ(n(0.0045, 0.0075), 2);
   EXPECT_EQ(n(0.0045, 0.01), 1);
   EXPECT_EQ(n(0.0084, 0.0075), 3);
@@ -412,7 +421,9 @@ TEST(ReadSensor, RejectsBadInputNamingTheKey) {
   try {
     read_sensor(json::parse(R"({"point": [0, 0]})"), "w", 0.02, 0.01);
     ADD_FAILURE() << "a missing name without a default was accepted";
-  } catch (const InputError& e) { EXPECT_EQ(e.where(), "w/name"); }
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where(), "w/name");
+  }
 }
 
 // ---- the Lobovsky scenario's sensors and data ----

@@ -26,8 +26,8 @@ class ProbeWall final : public BoundaryTreatment {
     for (int k = 0; k < 3; ++k)
       for (int j = -15; j <= 15; ++j)
         // NaN pressure: a sum that used the wall before the first refresh would be NaN.
-        wall.push_back(0.22 + 0.02 * k, 0.02 * j, 0.0, 0.0, ctx.physics.eos.rho0, NAN, ctx.physics.eos.c0,
-                       ctx.physics.fluid_mass, -1.0, 0.0, k, -1);
+        wall.push_back(0.22 + 0.02 * k, 0.02 * j, 0.0, 0.0, ctx.physics.eos.rho0, NAN, ctx.physics.eos.c0, ctx.physics.fluid_mass, -1.0,
+                       0.0, k, -1);
     for (auto& v : wall.vvx) v = vvx_;
   }
   void refresh_wall_particles(const StepContext& ctx, const FluidParticles& f, WallParticles& wall) override {
@@ -50,16 +50,18 @@ class ProbeWall final : public BoundaryTreatment {
   double vvx_;
 };
 
-struct Result { double fx, fy; int refreshes; };
+struct Result {
+  double fx, fy;
+  int refreshes;
+};
 
 Result wall_force_at_release(WallViscosity mode, double vvx) {
-  const nlohmann::json spec = {
-      {"name", "wall_viscosity"},
-      {"container", {{"type", "box"}, {"width", 20.0}, {"height", 20.0}, {"origin", {-10.0, -10.0}}}},
-      {"fluid", {{{"min", {-0.2, -0.2}}, {"max", {0.2, 0.2}}, {"velocity", {1.0, 0.0}}}}},
-      {"resolution", {{"dx", 0.02}}},
-      {"physics", {{"gravity", {0.0, 0.0}}, {"c0", 20.0}, {"alpha", 0.1}}},
-      {"time", {{"end", 0.01}}}};
+  const nlohmann::json spec = {{"name", "wall_viscosity"},
+                               {"container", {{"type", "box"}, {"width", 20.0}, {"height", 20.0}, {"origin", {-10.0, -10.0}}}},
+                               {"fluid", {{{"min", {-0.2, -0.2}}, {"max", {0.2, 0.2}}, {"velocity", {1.0, 0.0}}}}},
+                               {"resolution", {{"dx", 0.02}}},
+                               {"physics", {{"gravity", {0.0, 0.0}}, {"c0", 20.0}, {"alpha", 0.1}}},
+                               {"time", {{"end", 0.01}}}};
   const auto dir = test::temp_dir("wall_viscosity");
   auto wall = std::make_shared<ProbeWall>(mode, vvx);
   Simulation sim(load_scenario(test::write_json(dir / "scenario.json", spec), {}), wall);

@@ -24,7 +24,8 @@ inline Physics force_test_physics() {
   ph.h = 1.3 * ph.dx;
   ph.kernel.type = Kernel::Type::wendland_c2;
   ph.kernel.h = ph.h;
-  ph.gx = 0.0; ph.gy = -9.81;
+  ph.gx = 0.0;
+  ph.gy = -9.81;
   ph.max_fall_height = 1.0;
   ph.eos.rho0 = 1000.0;
   ph.eos.c0 = 10.0 * std::sqrt(2.0 * 9.81 * 1.0);
@@ -56,7 +57,10 @@ class WallForceProbe {
     double dbest = 1e300;
     for (std::size_t b = 0; b < wall_.size(); ++b) {
       const double d = std::hypot(wall_.x[b] - w.x, wall_.y[b] - w.y);
-      if (d < dbest) { dbest = d; best = b; }
+      if (d < dbest) {
+        dbest = d;
+        best = b;
+      }
     }
     return best;
   }
@@ -83,8 +87,15 @@ class WallForceProbe {
   FluidParticles one_particle(geometry::Point2 p, geometry::Point2 v) const {
     FluidParticles f;
     f.resize(1);
-    f.x[0] = p.x; f.y[0] = p.y; f.vx[0] = v.x; f.vy[0] = v.y;
-    f.rho[0] = ph_.eos.rho0; f.p[0] = 0.0; f.c[0] = ph_.eos.c0; f.mass[0] = ph_.fluid_mass; f.id[0] = 0;
+    f.x[0] = p.x;
+    f.y[0] = p.y;
+    f.vx[0] = v.x;
+    f.vy[0] = v.y;
+    f.rho[0] = ph_.eos.rho0;
+    f.p[0] = 0.0;
+    f.c[0] = ph_.eos.c0;
+    f.mass[0] = ph_.fluid_mass;
+    f.id[0] = 0;
     return f;
   }
   geometry::ContainerPtr container_;

@@ -25,7 +25,8 @@ inline Physics wall_case_physics(double depth) {
   ph.h = 1.3 * ph.dx;
   ph.kernel.type = Kernel::Type::wendland_c2;
   ph.kernel.h = ph.h;
-  ph.gx = 0.0; ph.gy = -9.81;
+  ph.gx = 0.0;
+  ph.gy = -9.81;
   ph.max_fall_height = depth;
   ph.eos.rho0 = 1000.0;
   ph.eos.c0 = 10.0 * std::sqrt(2.0 * 9.81 * depth);
@@ -48,8 +49,10 @@ inline WallCase make_wall_case(double width, double depth, std::function<double(
     for (int i = 0; (i + 0.5) * dx < width; ++i) {
       const double x = (i + 0.5) * dx, y = (j + 0.5) * dx;
       const double rho = rho_of ? rho_of(x, y) : eos.density(eos.rho0 * g * (depth - y));
-      c.fluid.x.push_back(x); c.fluid.y.push_back(y);
-      c.fluid.vx.push_back(0.0); c.fluid.vy.push_back(0.0);
+      c.fluid.x.push_back(x);
+      c.fluid.y.push_back(y);
+      c.fluid.vx.push_back(0.0);
+      c.fluid.vy.push_back(0.0);
       c.fluid.rho.push_back(rho);
       c.fluid.p.push_back(p_of ? p_of(x, y) : eos.pressure(rho));
       c.fluid.c.push_back(eos.sound_speed(rho));

@@ -14,7 +14,9 @@ class BOOST_SYMBOL_VISIBLE InputError : public std::runtime_error {
  public:
   InputError(std::string where, std::string what, std::string how_to_fix)
       : std::runtime_error(where + ": " + what + (how_to_fix.empty() ? "" : " (fix: " + how_to_fix + ")")),
-        where_(std::move(where)), what_(std::move(what)), fix_(std::move(how_to_fix)) {}
+        where_(std::move(where)),
+        what_(std::move(what)),
+        fix_(std::move(how_to_fix)) {}
   // Defined in libwallbench_geometry (the key function, geometry/src/input_error.cpp), so the vtable
   // has one home in the lowest library; an error thrown
   // by a plugin then stays valid after the plugin library is unloaded during unwinding.

@@ -14,9 +14,9 @@ namespace wallbench {
 
 struct ParameterSpec {
   std::string name;
-  nlohmann::json default_value;   // number, string or bool; the type is the parameter's type
-  std::string unit;               // "m", "m/s", "1", "m²/s²", ...
-  std::string description;        // meaning, and the source of the default
+  nlohmann::json default_value;  // number, string or bool; the type is the parameter's type
+  std::string unit;              // "m", "m/s", "1", "m²/s²", ...
+  std::string description;       // meaning, and the source of the default
 };
 
 class ParameterSet {
@@ -24,8 +24,7 @@ class ParameterSet {
   ParameterSet() = default;
   // Resolves `given` (a JSON object, may be null) against `specs`. `where` names the JSON location
   // (e.g. "scenario.json: /boundary/params") for messages. Throws InputError.
-  static ParameterSet resolve(const std::vector<ParameterSpec>& specs, const nlohmann::json& given,
-                              const std::string& where);
+  static ParameterSet resolve(const std::vector<ParameterSpec>& specs, const nlohmann::json& given, const std::string& where);
   // Defaults only (tests, `wallbench plugins`).
   static ParameterSet defaults(const std::vector<ParameterSpec>& specs) { return resolve(specs, nullptr, "defaults"); }
 

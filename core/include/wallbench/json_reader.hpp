@@ -18,12 +18,11 @@ class JsonReader {
 
   double number(const std::string& key, double default_value);
   double required_number(const std::string& key);
-  double positive(const std::string& key, double default_value);   // > 0
+  double positive(const std::string& key, double default_value);  // > 0
   double required_positive(const std::string& key);
   // A number in the admissible range [lo, hi] (docs/scenario.md); outside it, an InputError that
   // names the range, the unit and `fix`.
-  double in_range(const std::string& key, double default_value, double lo, double hi, const std::string& unit,
-                  const std::string& fix);
+  double in_range(const std::string& key, double default_value, double lo, double hi, const std::string& unit, const std::string& fix);
   int integer(const std::string& key, int default_value);
   bool boolean(const std::string& key, bool default_value);
   std::string text(const std::string& key, const std::string& default_value);

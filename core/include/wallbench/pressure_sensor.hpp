@@ -38,23 +38,23 @@ namespace wallbench {
 // Optional measured record a sensor is scored against ("reference" in a probe object).
 struct SensorReference {
   bool enabled = false;
-  std::string data;                 // CSV path as written, relative to the scenario's folder
+  std::string data;                                     // CSV path as written, relative to the scenario's folder
   std::array<double, 2> window_T{-INFINITY, INFINITY};  // impact window in T = t√(g/H); absent: all points
-  double H = 0.0;                   // m: height for p/(ρgH) and t√(g/H); 0 = the scenario's fall height
+  double H = 0.0;                                       // m: height for p/(ρgH) and t√(g/H); 0 = the scenario's fall height
   // Filled by load_sensor_reference():
-  std::string file, source;         // resolved path, first comment line of the CSV
+  std::string file, source;                       // resolved path, first comment line of the CSV
   std::vector<std::pair<double, double>> points;  // (T, p/(ρgH)) in file order
 };
 
 struct SensorSpec {
   std::string name;
-  geometry::Point2 point;           // the face centre, on the wall (m)
-  double radius = 0.0;              // m: Shepard interpolation radius (kernel h = radius/2)
-  double face_length = 0.0;         // m: 0 = a point sensor
-  int face_points = 1;              // interpolation points on the face (midpoints of equal parts)
-  double sample_rate_hz = 0.0;      // 0 = pass the values through at the rate they are given
+  geometry::Point2 point;       // the face centre, on the wall (m)
+  double radius = 0.0;          // m: Shepard interpolation radius (kernel h = radius/2)
+  double face_length = 0.0;     // m: 0 = a point sensor
+  int face_points = 1;          // interpolation points on the face (midpoints of equal parts)
+  double sample_rate_hz = 0.0;  // 0 = pass the values through at the rate they are given
   SensorReference reference;
-  nlohmann::json resolved;          // the probe object with every default filled in (for run.json)
+  nlohmann::json resolved;             // the probe object with every default filled in (for run.json)
   geometry::Point2 tangent{1.0, 0.0};  // unit wall tangent at the point: the face's direction (set by
                                        // the scenario from its container)
 };
@@ -90,9 +90,9 @@ struct FluidArraysView {
 double shepard_pressure(const FluidArraysView& fluid, Kernel::Type type, double px, double py, double radius);
 
 struct FaceReading {
-  double value = 0.0;   // Pa: mean over the face points, dry points counted as 0 Pa
-  int wet_points = 0;   // face points with fluid within the radius
-  int points = 0;       // face points evaluated
+  double value = 0.0;  // Pa: mean over the face points, dry points counted as 0 Pa
+  int wet_points = 0;  // face points with fluid within the radius
+  int points = 0;      // face points evaluated
 };
 
 // The face points: midpoints of `face_points` equal parts of the segment of length face_length
@@ -102,15 +102,13 @@ std::vector<geometry::Point2> face_point_positions(const SensorSpec& spec, geome
 
 // Face average with any interpolation: `pressure_at(x, y)` returns Pa, or NaN for "no fluid here"
 // (counted as 0 Pa).
-FaceReading face_average(const SensorSpec& spec, geometry::Point2 tangent,
-                         const std::function<double(double, double)>& pressure_at);
+FaceReading face_average(const SensorSpec& spec, geometry::Point2 tangent, const std::function<double(double, double)>& pressure_at);
 // Face average of the Shepard interpolation over fluid arrays (what the core calls).
-FaceReading face_average(const SensorSpec& spec, geometry::Point2 tangent, const FluidArraysView& fluid,
-                         Kernel::Type type);
+FaceReading face_average(const SensorSpec& spec, geometry::Point2 tangent, const FluidArraysView& fluid, Kernel::Type type);
 
 struct SensorSample {
-  double t = 0.0;       // s: window centre (or the time given, when passing through)
-  double value = 0.0;   // Pa
+  double t = 0.0;      // s: window centre (or the time given, when passing through)
+  double value = 0.0;  // Pa
 };
 
 // Integrating sampler. Call add(t, value) every time step with increasing t; samples() grows by one
@@ -135,20 +133,20 @@ class SensorSampler {
   double rate_ = 0.0, period_ = 0.0;
   bool have_prev_ = false;
   double t_prev_ = 0.0, v_prev_ = 0.0;
-  std::int64_t window_ = 0;          // index k of the open window [kΔ, (k+1)Δ)
+  std::int64_t window_ = 0;                // index k of the open window [kΔ, (k+1)Δ)
   double integral_ = 0.0, covered_ = 0.0;  // ∫ v dt and covered time inside the open window
   std::vector<SensorSample> samples_;
 };
 
 struct SensorScore {
-  double rms_error_over_rhogH = NAN;     // RMS of p_sim/(ρgH) at the reference T's − p_ref, inside window_T
-  int points = 0;                        // reference points used for the RMS
+  double rms_error_over_rhogH = NAN;  // RMS of p_sim/(ρgH) at the reference T's − p_ref, inside window_T
+  int points = 0;                     // reference points used for the RMS
   std::array<double, 2> window_T{NAN, NAN};
   double first_peak_p_over_rhogH = NAN;  // simulation's first peak (rule: see score_sensor)
   double first_peak_T = NAN;
   double reference_first_peak_p_over_rhogH = NAN;
   double reference_first_peak_T = NAN;
-  double max_p_over_rhogH = NAN;         // simulation's largest sample over the whole record
+  double max_p_over_rhogH = NAN;  // simulation's largest sample over the whole record
 };
 
 inline constexpr double kArrivalThreshold = 0.1;  // p/(ρgH) that marks the arrival of the flow
@@ -161,9 +159,8 @@ inline constexpr double kFirstPeakSpan = 0.5;     // the first peak is searched 
 //  T ≥ window_T[0] (and ≤ window_T[1]) with y > kArrivalThreshold; the first peak is the largest y
 //  over T ∈ [T_a, T_a + kFirstPeakSpan], with its T (the earliest if tied). NaN when there is no arrival.
 //  max_p_over_rhogH: largest finite y over all samples. NaN wherever undefined.
-SensorScore score_sensor(const std::vector<SensorSample>& samples,
-                         const std::vector<std::pair<double, double>>& reference, double rho_g_H, double sqrt_g_over_H,
-                         std::array<double, 2> window_T);
+SensorScore score_sensor(const std::vector<SensorSample>& samples, const std::vector<std::pair<double, double>>& reference, double rho_g_H,
+                         double sqrt_g_over_H, std::array<double, 2> window_T);
 
 // Keys: rms_error_over_rhogH, points, window_T, first_peak_p_over_rhogH, first_peak_T,
 // reference_first_peak_p_over_rhogH, reference_first_peak_T, max_p_over_rhogH (NaN/inf → null).

@@ -8,15 +8,15 @@ namespace wallbench {
 
 struct RunOptions {
   std::filesystem::path scenario;
-  std::string boundary;                         // empty: the scenario's boundary.name
-  std::filesystem::path out;                    // empty: results/<scenario>/<boundary>
-  std::vector<std::string> overrides;           // --set key.path=value
+  std::string boundary;                // empty: the scenario's boundary.name
+  std::filesystem::path out;           // empty: results/<scenario>/<boundary>
+  std::vector<std::string> overrides;  // --set key.path=value
   std::vector<std::filesystem::path> plugin_paths;
   // A checkpoint file, or a run folder whose newest checkpoint is taken (docs/core.md
   // "Checkpoints and resume"); the run continues in that folder unless `out` is given.
   std::filesystem::path resume;
-  double max_particle_steps = 0;                // > 0: refuse a scenario estimated to need more
-  int threads = 0;                              // 0: OpenMP default
+  double max_particle_steps = 0;  // > 0: refuse a scenario estimated to need more
+  int threads = 0;                // 0: OpenMP default
   bool quiet = false;
   bool write_vtk = true;
 };

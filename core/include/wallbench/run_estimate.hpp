@@ -11,12 +11,12 @@
 namespace wallbench {
 
 struct RunEstimate {
-  double fluid_particles = 0;   // lattice points of the blocks (clipped blocks hold fewer)
-  double wall_particles = 0;    // perimeter/dx per layer, as many layers as the kernel support spans
-  double time_step = 0;         // s: the criteria at rest with c = c0 and |v| = √(2 g H)
-  double steps = 0;             // (settle minimum time + time.end) / time_step
-  double particle_steps = 0;    // fluid_particles × steps
-  double memory_mb = 0;         // resident memory expected at the peak
+  double fluid_particles = 0;  // lattice points of the blocks (clipped blocks hold fewer)
+  double wall_particles = 0;   // perimeter/dx per layer, as many layers as the kernel support spans
+  double time_step = 0;        // s: the criteria at rest with c = c0 and |v| = √(2 g H)
+  double steps = 0;            // (settle minimum time + time.end) / time_step
+  double particle_steps = 0;   // fluid_particles × steps
+  double memory_mb = 0;        // resident memory expected at the peak
 };
 
 RunEstimate estimate_run(const Scenario& scenario);

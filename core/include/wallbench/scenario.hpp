@@ -17,13 +17,13 @@
 namespace wallbench {
 
 struct FluidBlock {
-  geometry::Point2 min, max;        // corners in the block's frame (m); particles at min + (i + ½) dx
-  geometry::Point2 velocity;        // initial translation velocity (m/s, world frame)
-  double angular_velocity = 0.0;    // initial rigid rotation about the block centre (rad/s)
+  geometry::Point2 min, max;      // corners in the block's frame (m); particles at min + (i + ½) dx
+  geometry::Point2 velocity;      // initial translation velocity (m/s, world frame)
+  double angular_velocity = 0.0;  // initial rigid rotation about the block centre (rad/s)
   // The block's frame is the world frame turned by rotation_deg (counter-clockwise) about pivot:
   // a tilted column, or a whole case turned with its container and gravity (rotation invariance).
   double rotation_deg = 0.0;
-  geometry::Point2 pivot;           // default: min
+  geometry::Point2 pivot;  // default: min
   // Keep only the lattice points inside the container and at least dx/2 from its wall (a fill of
   // a wedge or a tilted tank up to the block's top) instead of refusing a block that reaches out.
   bool clip_to_container = false;
@@ -46,14 +46,14 @@ struct FluidBlock {
 };
 
 struct TimeSettings {
-  double end = 1.0;               // s
-  double cfl = 0.25;              // Courant number on h/(c_max + |v|max) and the viscous criterion
-  double force_factor = 0.25;     // dt ≤ force_factor·√(h/|a|max)
-  double output_interval = 0.05;  // s between VTU frames
-  double series_interval = 0.005; // s between series.csv rows
+  double end = 1.0;                // s
+  double cfl = 0.25;               // Courant number on h/(c_max + |v|max) and the viscous criterion
+  double force_factor = 0.25;      // dt ≤ force_factor·√(h/|a|max)
+  double output_interval = 0.05;   // s between VTU frames
+  double series_interval = 0.005;  // s between series.csv rows
   std::int64_t max_steps = 50'000'000;
-  int sort_every = 25;            // re-sort particle arrays by cell every this many steps
-  double checkpoint_at = -1.0;    // s; write a checkpoint when reached (< 0: never)
+  int sort_every = 25;          // re-sort particle arrays by cell every this many steps
+  double checkpoint_at = -1.0;  // s; write a checkpoint when reached (< 0: never)
   // s of simulated time between periodic checkpoints (<= 0: none); the last two are kept
   // (docs/core.md "Checkpoints and resume").
   double checkpoint_every = 0.0;
@@ -67,21 +67,21 @@ struct TimeSettings {
 // container does not hold, with velocity damping, until its kinetic energy is negligible. Every
 // plugin gets this same procedure; clocks, counters and the ledger start at release.
 struct GateFace {
-  std::size_t block = 0;   // fluid block index
-  int axis = 0;            // in the block's frame: 0 the face is x = const, 1 y = const
-  int side = 1;            // +1: the block's max face (outward normal +axis), −1: its min face
+  std::size_t block = 0;  // fluid block index
+  int axis = 0;           // in the block's frame: 0 the face is x = const, 1 y = const
+  int side = 1;           // +1: the block's max face (outward normal +axis), −1: its min face
   // The face's plane in the world frame: normal·x = offset, the unit normal pointing out of the
   // block (±1, 0 or 0, ±1 exactly for an unrotated block, so its mirror images are exact).
   geometry::Point2 normal;
-  double offset = 0.0;     // m
-  double gap = 0.0;        // distance from the face to the wall along the outward normal (m)
+  double offset = 0.0;  // m
+  double gap = 0.0;     // distance from the face to the wall along the outward normal (m)
 };
 struct SettleSettings {
   bool enabled = false;
-  double damping_time = 0.0;      // τ of the damping dv/dt = −v/τ (s)
-  double kinetic_fraction = 1e-5; // release when K < kinetic_fraction · M g H
-  double min_time = 0.0;          // s; the criterion is not tested before
-  double max_time = 0.0;          // s; release here at the latest (reported)
+  double damping_time = 0.0;       // τ of the damping dv/dt = −v/τ (s)
+  double kinetic_fraction = 1e-5;  // release when K < kinetic_fraction · M g H
+  double min_time = 0.0;           // s; the criterion is not tested before
+  double max_time = 0.0;           // s; release here at the latest (reported)
   double gate_gap_fraction = 0.25;
   std::vector<GateFace> gates;
 };
@@ -90,22 +90,22 @@ struct SettleSettings {
 // scored against experiment (wallbench/pressure_sensor.hpp).
 using ProbeSpec = SensorSpec;
 
-struct Reference {                // a (x, y) table read from experiments/data
+struct Reference {  // a (x, y) table read from experiments/data
   std::string file, source;
   std::vector<std::pair<double, double>> points;
 };
 
-struct SurgeFrontValidation {     // Martin & Moyce (1952): Z = (x_front − origin_x)/a vs T = t√(n²g/a), n² = column_height/a
+struct SurgeFrontValidation {  // Martin & Moyce (1952): Z = (x_front − origin_x)/a vs T = t√(n²g/a), n² = column_height/a
   bool enabled = false;
   double origin_x = 0.0, column_width = 1.0, column_height = 2.0, t_max_nondim = 3.0;
   Reference reference;
 };
-struct ResidualHeightValidation { // Martin & Moyce (1952) table 6: H = η/(n²a) vs τ = t√(g/a)
+struct ResidualHeightValidation {  // Martin & Moyce (1952) table 6: H = η/(n²a) vs τ = t√(g/a)
   bool enabled = false;
   double origin_x = 0.0, column_width = 1.0, column_height = 2.0, tau_max = 3.0;
   Reference reference;
 };
-struct HydrostaticValidation {    // the pressure field at rest (docs/metrics.md) and spurious velocity after settle_time
+struct HydrostaticValidation {  // the pressure field at rest (docs/metrics.md) and spurious velocity after settle_time
   bool enabled = false;
   double depth = 1.0, settle_time = 1.0, x_min = 0.0, x_max = 0.0;
 };
@@ -119,16 +119,16 @@ struct Scenario {
   Physics physics;
   TimeSettings time;
   SettleSettings settle;
-  std::string boundary_name;              // default boundary (CLI --boundary overrides)
-  nlohmann::json boundary_params;         // object or null
+  std::string boundary_name;                        // default boundary (CLI --boundary overrides)
+  nlohmann::json boundary_params;                   // object or null
   std::vector<std::filesystem::path> plugin_files;  // "plugins": explicit libraries
   std::vector<ProbeSpec> probes;
   SurgeFrontValidation surge_front;
   ResidualHeightValidation residual_height;
   HydrostaticValidation hydrostatic;
-  bool symmetric = false;                 // horizontal momentum must stay ~0
-  nlohmann::json compare = nlohmann::json::object();   // options for `wallbench compare`, kept as given
-  nlohmann::json resolved;                // the whole scenario with defaults filled in
+  bool symmetric = false;                             // horizontal momentum must stay ~0
+  nlohmann::json compare = nlohmann::json::object();  // options for `wallbench compare`, kept as given
+  nlohmann::json resolved;                            // the whole scenario with defaults filled in
 };
 
 // Applies "key.path=value" overrides (value parsed as JSON, else taken as a string) to a document.

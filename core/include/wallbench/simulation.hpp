@@ -18,18 +18,21 @@
 
 namespace wallbench {
 
-namespace detail { struct Rates; struct CellOrdered; }
+namespace detail {
+struct Rates;
+struct CellOrdered;
+}  // namespace detail
 
 // The energy ledger (docs/core.md "Energy ledger"): residual = K + Φ + U + D − W − E0, with the wall
 // work W booked in two parts so that a reader can tell a force from a correction:
 //   W_force       ∫ power of the wall terms and of the wall particles on the fluid;
 //   W_constraint  Σ (ΔK + ΔΦ) of the constraint stage (geometric corrections, run-away returns).
 struct EnergyLedger {
-  double kinetic = 0, potential = 0, internal = 0;   // current K, Φ, U (J per m of depth)
-  double dissipated = 0;   // D: ∫ artificial-viscosity dissipation (+ δ-SPH diffusion if on)
+  double kinetic = 0, potential = 0, internal = 0;  // current K, Φ, U (J per m of depth)
+  double dissipated = 0;                            // D: ∫ artificial-viscosity dissipation (+ δ-SPH diffusion if on)
   double wall_work_force = 0;
   double wall_work_constraint = 0;
-  double e0 = 0;           // K + Φ + U at release
+  double e0 = 0;  // K + Φ + U at release
   double wall_work() const { return wall_work_force + wall_work_constraint; }
   double mechanical() const { return kinetic + potential + internal; }
   double residual() const { return kinetic + potential + internal + dissipated - wall_work() - e0; }
@@ -48,18 +51,18 @@ struct PenetrationCount {
 // What the fair start did (docs/core.md "Fair start"); all energies in J per m of depth.
 struct SettleReport {
   bool enabled = false;
-  double duration = 0.0;             // simulated settle time (s)
+  double duration = 0.0;  // simulated settle time (s)
   std::int64_t steps = 0;
-  std::string ended_by;              // "kinetic" (criterion met), "time_limit", "step_limit" or "diverged"
-  bool diverged = false;             // the state blew up during the settle: no release, the run stops
-  double kinetic_at_release = 0.0;   // K just before release (then set to 0)
-  double kinetic_threshold = 0.0;    // kinetic_fraction · M g H
-  double wall_work_force = 0.0, wall_work_constraint = 0.0;   // booked during the settle
-  std::int64_t crossings = 0;        // particle-steps outside before correction, during the settle
+  std::string ended_by;                                      // "kinetic" (criterion met), "time_limit", "step_limit" or "diverged"
+  bool diverged = false;                                     // the state blew up during the settle: no release, the run stops
+  double kinetic_at_release = 0.0;                           // K just before release (then set to 0)
+  double kinetic_threshold = 0.0;                            // kinetic_fraction · M g H
+  double wall_work_force = 0.0, wall_work_constraint = 0.0;  // booked during the settle
+  std::int64_t crossings = 0;                                // particle-steps outside before correction, during the settle
   std::int64_t outside_at_release = 0;
-  double standoff_min = 0.0;         // least fluid–wall distance at release (m)
-  double standoff_first_row = 0.0;   // mean distance of the wall-nearest row at release (m)
-  std::int64_t gate_corrections = 0; // particle-steps in which a particle got past a gate's plane
+  double standoff_min = 0.0;          // least fluid–wall distance at release (m)
+  double standoff_first_row = 0.0;    // mean distance of the wall-nearest row at release (m)
+  std::int64_t gate_corrections = 0;  // particle-steps in which a particle got past a gate's plane
 };
 class Simulation {
  public:
@@ -75,7 +78,10 @@ class Simulation {
   void initialise_for_restore();
   // Why the last advance() returned false: what happened, and the ids of the particles involved
   // (the non-finite ones, or those that set the collapsed time step), at most kMaxDivergenceIds.
-  struct Divergence { std::string reason; std::vector<std::int64_t> particle_ids; };
+  struct Divergence {
+    std::string reason;
+    std::vector<std::int64_t> particle_ids;
+  };
   static constexpr std::size_t kMaxDivergenceIds = 10;
   const Divergence& divergence() const { return divergence_; }
   // One time step. Returns false when the run diverged: the state became non-finite, or the time
@@ -111,7 +117,9 @@ class Simulation {
   double total_mass() const;
   void momentum(double& px, double& py, double& angular) const;
   // Wall seconds spent in each part of the step (profiling, summary.json "profile").
-  struct Profile { double neighbours = 0, rates = 0, boundary = 0, integrate = 0, diagnostics = 0; };
+  struct Profile {
+    double neighbours = 0, rates = 0, boundary = 0, integrate = 0, diagnostics = 0;
+  };
   const Profile& profile() const { return profile_; }
 
   // Checkpoint: the complete state (fluid, wall, ledger, penetration, plugin state) as JSON.
@@ -133,7 +141,8 @@ class Simulation {
   void release();
   void build_gate_images();
   void hold_at_gates_and_damp(double dt);
-  template <class OnOutside> void test_outside(bool full, OnOutside&& on_outside);
+  template <class OnOutside>
+  void test_outside(bool full, OnOutside&& on_outside);
   void check_penetration(bool full, bool before_correction);
   void count_outside();
   double mechanical_energy_now() const;
@@ -148,20 +157,20 @@ class Simulation {
   // The rates of the last evaluation. One set suffices: the first half-kick consumes them before
   // the evaluation at t_{n+1} overwrites them, and the second half-kick uses the new ones.
   std::unique_ptr<detail::Rates> rates_;
-  std::unique_ptr<detail::CellOrdered> cell_ordered_;   // the pair loops' inputs in grid order
+  std::unique_ptr<detail::CellOrdered> cell_ordered_;  // the pair loops' inputs in grid order
   NeighbourGrid fluid_grid_, wall_grid_;
   bool wall_grid_built_ = false;
-  std::vector<double> vhx_, vhy_, rho_half_;   // v and ρ at the half step
+  std::vector<double> vhx_, vhy_, rho_half_;  // v and ρ at the half step
   // Penetration check: the exact distance to the wall at a reference position; the distance now is
   // at least clearance − |x − x_ref| (the distance function is 1-Lipschitz), so only particles
   // whose bound reaches 0 are tested exactly.
   std::vector<double> clearance_, ref_x_, ref_y_;
-  std::vector<char> outside_;                  // per particle (current order)
-  std::vector<char> escaped_, crossed_;        // per particle id
-  std::vector<std::pair<std::int64_t, std::int64_t>> block_ids_;   // [first, last) id of each fluid block
+  std::vector<char> outside_;                                     // per particle (current order)
+  std::vector<char> escaped_, crossed_;                           // per particle id
+  std::vector<std::pair<std::int64_t, std::int64_t>> block_ids_;  // [first, last) id of each fluid block
   SettleReport settle_;
-  std::vector<double> pre_constraint_;        // x, y, vx, vy before the constraint stage (was anything changed?)
-  WallParticles settle_wall_;                  // the fair start: plugin wall particles + gate images
+  std::vector<double> pre_constraint_;  // x, y, vx, vy before the constraint stage (was anything changed?)
+  WallParticles settle_wall_;           // the fair start: plugin wall particles + gate images
   NeighbourGrid settle_grid_;
   bool settling_ = false;
   EnergyLedger ledger_;

@@ -34,7 +34,9 @@ class TutorialReflection final : public wallbench::BoundaryTreatment {
       : restitution_(p.number_in("restitution", 0.0, 1.0)), margin_(p.number_in("margin", 0.0, 0.5)) {}
 
   static wallbench::PluginInfo info() {
-    return {"tutorial_reflection", "1.0", "tutorial: reflect fluid particles that crossed the wall back inside",
+    return {"tutorial_reflection",
+            "1.0",
+            "tutorial: reflect fluid particles that crossed the wall back inside",
             "wallbench tutorial example (docs/writing-a-plugin.md); not a literature method",
             {{"restitution", 1.0, "1", "normal restitution coefficient e"},
              {"margin", 0.01, "dx", "distance inside the wall where a corrected particle is put"}}};

@@ -15,7 +15,7 @@ struct TaitEOS {
   double rho0 = 1000.0;
   double c0 = 10.0;
   double gamma = 7.0;
-  double background = 0.0;   // χ (Pa)
+  double background = 0.0;  // χ (Pa)
   double B() const { return c0 * c0 * rho0 / gamma; }
 
   double pressure(double rho) const {
@@ -48,7 +48,10 @@ struct TaitEOS {
     template <bool kSeven>
     double pressure(double rho) const {
       const double r = rho * inv_rho0;
-      if constexpr (kSeven) { const double r2 = r * r, r3 = r2 * r; return B * (r3 * r3 * r - 1.0) + background; }
+      if constexpr (kSeven) {
+        const double r2 = r * r, r3 = r2 * r;
+        return B * (r3 * r3 * r - 1.0) + background;
+      }
       return B * (std::pow(r, gamma) - 1.0) + background;
     }
     template <bool kSeven>
@@ -62,7 +65,10 @@ struct TaitEOS {
 
  private:
   double pow_gamma(double r) const {
-    if (gamma == 7.0) { const double r2 = r * r, r3 = r2 * r; return r3 * r3 * r; }
+    if (gamma == 7.0) {
+      const double r2 = r * r, r3 = r2 * r;
+      return r3 * r3 * r;
+    }
     return std::pow(r, gamma);
   }
 };

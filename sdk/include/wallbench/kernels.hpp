@@ -20,14 +20,20 @@ struct CubicSplineKernel {
   double w(double r) const {
     const double q = r * inv_h;
     if (q < 1.0) return norm * (2.0 / 3.0 - q * q + 0.5 * q * q * q);
-    if (q < 2.0) { const double t = 2.0 - q; return norm * t * t * t / 6.0; }
+    if (q < 2.0) {
+      const double t = 2.0 - q;
+      return norm * t * t * t / 6.0;
+    }
     return 0.0;
   }
   // dW/dr
   double dw_dr(double r) const {
     const double q = r * inv_h;
     if (q < 1.0) return norm * inv_h * (-2.0 * q + 1.5 * q * q);
-    if (q < 2.0) { const double t = 2.0 - q; return -norm * inv_h * 0.5 * t * t; }
+    if (q < 2.0) {
+      const double t = 2.0 - q;
+      return -norm * inv_h * 0.5 * t * t;
+    }
     return 0.0;
   }
   // W′(r)/r, the factor of ∇_iW_ij = x_ij W′/r, for any r ≥ 0 (zero beyond the support), with
@@ -77,18 +83,15 @@ struct Kernel {
   enum class Type { cubic_spline, wendland_c2 } type = Type::wendland_c2;
   double h = 0.0;
   double support() const { return 2.0 * h; }
-  double w(double r) const {
-    return type == Type::cubic_spline ? CubicSplineKernel(h).w(r) : WendlandC2Kernel(h).w(r);
-  }
-  double dw_dr(double r) const {
-    return type == Type::cubic_spline ? CubicSplineKernel(h).dw_dr(r) : WendlandC2Kernel(h).dw_dr(r);
-  }
+  double w(double r) const { return type == Type::cubic_spline ? CubicSplineKernel(h).w(r) : WendlandC2Kernel(h).w(r); }
+  double dw_dr(double r) const { return type == Type::cubic_spline ? CubicSplineKernel(h).dw_dr(r) : WendlandC2Kernel(h).dw_dr(r); }
   double dw_dr_over_r(double r) const {
     return type == Type::cubic_spline ? CubicSplineKernel(h).dw_dr_over_r(r) : WendlandC2Kernel(h).dw_dr_over_r(r);
   }
   std::string name() const { return type == Type::cubic_spline ? "cubic_spline" : "wendland_c2"; }
   // Calls f(concrete_kernel) once, so a loop can be instantiated for the concrete kernel type.
-  template <class F> decltype(auto) visit(F&& f) const {
+  template <class F>
+  decltype(auto) visit(F&& f) const {
     if (type == Type::cubic_spline) return f(CubicSplineKernel(h));
     return f(WendlandC2Kernel(h));
   }

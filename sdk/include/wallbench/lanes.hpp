@@ -25,11 +25,22 @@ constexpr int kWidth = 2;
 typedef double D __attribute__((vector_size(8 * kWidth)));
 typedef long long M __attribute__((vector_size(8 * kWidth)));
 
-WALLBENCH_LANES_INLINE D load(const double* p) { D v; std::memcpy(&v, p, sizeof v); return v; }
+WALLBENCH_LANES_INLINE D load(const double* p) {
+  D v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
 WALLBENCH_LANES_INLINE void store(double* p, D v) { std::memcpy(p, &v, sizeof v); }
-WALLBENCH_LANES_INLINE D broadcast(double a) { D v = {}; return v + a; }
+WALLBENCH_LANES_INLINE D broadcast(double a) {
+  D v = {};
+  return v + a;
+}
 // {0, 1, …, kWidth − 1}: each lane's offset within a group.
-WALLBENCH_LANES_INLINE D iota() { D v = {}; for (int l = 0; l < kWidth; ++l) v[l] = l; return v; }
+WALLBENCH_LANES_INLINE D iota() {
+  D v = {};
+  for (int l = 0; l < kWidth; ++l) v[l] = l;
+  return v;
+}
 
 WALLBENCH_LANES_INLINE double select(bool m, double a, double b) { return m ? a : b; }
 WALLBENCH_LANES_INLINE D select(M m, D a, D b) { return m ? a : b; }
@@ -52,12 +63,16 @@ WALLBENCH_LANES_INLINE D sqrt(D a) {
 
 // Horizontal reductions, in a fixed order (deterministic for a given build).
 WALLBENCH_LANES_INLINE double sum(D a) {
-  if constexpr (kWidth == 4) return (a[0] + a[1]) + (a[2] + a[3]);
-  else return a[0] + a[1];
+  if constexpr (kWidth == 4)
+    return (a[0] + a[1]) + (a[2] + a[3]);
+  else
+    return a[0] + a[1];
 }
 WALLBENCH_LANES_INLINE double max_of(D a) {
-  if constexpr (kWidth == 4) return max(max(a[0], a[1]), max(a[2], a[3]));
-  else return max(a[0], a[1]);
+  if constexpr (kWidth == 4)
+    return max(max(a[0], a[1]), max(a[2], a[3]));
+  else
+    return max(a[0], a[1]);
 }
 
 }  // namespace wallbench::lanes

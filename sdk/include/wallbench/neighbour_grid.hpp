@@ -19,18 +19,29 @@ class NeighbourGrid {
     cell_ = cell;
     inv_cell_ = 1.0 / cell;
     n_ = n;
-    if (n == 0) { nx_ = ny_ = 1; start_.assign(2, 0); order_.clear(); cell_of_.clear(); return; }
+    if (n == 0) {
+      nx_ = ny_ = 1;
+      start_.assign(2, 0);
+      order_.clear();
+      cell_of_.clear();
+      return;
+    }
     double xmin = x[0], xmax = x[0], ymin = y[0], ymax = y[0];
     for (std::size_t i = 1; i < n; ++i) {
-      xmin = std::min(xmin, x[i]); xmax = std::max(xmax, x[i]);
-      ymin = std::min(ymin, y[i]); ymax = std::max(ymax, y[i]);
+      xmin = std::min(xmin, x[i]);
+      xmax = std::max(xmax, x[i]);
+      ymin = std::min(ymin, y[i]);
+      ymax = std::max(ymax, y[i]);
     }
     // Guard against runaway particles making a huge grid: cap the cell count.
     const double span_x = xmax - xmin, span_y = ymax - ymin;
     const double max_cells = 4.0e6;
     if ((span_x * inv_cell_ + 3) * (span_y * inv_cell_ + 3) > max_cells || !std::isfinite(span_x + span_y)) {
       const double grow = std::sqrt((span_x * inv_cell_ + 3) * (span_y * inv_cell_ + 3) / max_cells);
-      if (std::isfinite(grow)) { cell_ *= grow; inv_cell_ = 1.0 / cell_; }
+      if (std::isfinite(grow)) {
+        cell_ *= grow;
+        inv_cell_ = 1.0 / cell_;
+      }
     }
     x0_ = xmin - cell_;
     y0_ = ymin - cell_;
@@ -92,9 +103,7 @@ class NeighbourGrid {
   std::int64_t rows() const { return ny_; }
   std::uint32_t row_start(std::int64_t r) const { return start_[std::min(r, ny_) * nx_]; }
   // How many rows (and columns) of cells on each side a search of `radius` spans.
-  std::int64_t reach(double radius) const {
-    return radius <= cell_ ? 1 : static_cast<std::int64_t>(std::ceil(radius * inv_cell_));
-  }
+  std::int64_t reach(double radius) const { return radius <= cell_ ? 1 : static_cast<std::int64_t>(std::ceil(radius * inv_cell_)); }
 
   // Calls f(j, dx, dy, r2) for every point j with r2 = |p − x_j|² < radius², dx = px − x_j.
   template <class F>

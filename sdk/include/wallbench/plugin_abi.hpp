@@ -15,10 +15,10 @@ namespace wallbench {
 
 struct PluginAbiTag {
   std::uint32_t api_version;
-  char compiler[8];            // "gcc" or "clang"
+  char compiler[8];  // "gcc" or "clang"
   std::uint32_t compiler_major;
   std::uint32_t cxx11_string_abi;  // _GLIBCXX_USE_CXX11_ABI
-  std::uint32_t sizes[7];      // SetupContext, StepContext, FluidParticles, WallParticles, WallTerms, PluginInfo, ParameterSet
+  std::uint32_t sizes[7];          // SetupContext, StepContext, FluidParticles, WallParticles, WallTerms, PluginInfo, ParameterSet
 
   friend bool operator==(const PluginAbiTag& a, const PluginAbiTag& b) {
     return a.api_version == b.api_version && std::strncmp(a.compiler, b.compiler, sizeof a.compiler) == 0 &&
@@ -27,30 +27,34 @@ struct PluginAbiTag {
   }
 };
 
-inline constexpr PluginAbiTag kPluginAbiTag{
-    WALLBENCH_PLUGIN_API_VERSION,
+inline constexpr PluginAbiTag kPluginAbiTag {
+  WALLBENCH_PLUGIN_API_VERSION,
 #if defined(__clang__)
-    "clang", static_cast<std::uint32_t>(__clang_major__),
+      "clang", static_cast<std::uint32_t>(__clang_major__),
 #elif defined(__GNUC__)
-    "gcc", static_cast<std::uint32_t>(__GNUC__),
+      "gcc", static_cast<std::uint32_t>(__GNUC__),
 #else
-    "other", 0u,
+      "other", 0u,
 #endif
 #if defined(_GLIBCXX_USE_CXX11_ABI)
-    static_cast<std::uint32_t>(_GLIBCXX_USE_CXX11_ABI),
+      static_cast<std::uint32_t>(_GLIBCXX_USE_CXX11_ABI),
 #else
-    0u,
+      0u,
 #endif
-    {static_cast<std::uint32_t>(sizeof(SetupContext)), static_cast<std::uint32_t>(sizeof(StepContext)),
-     static_cast<std::uint32_t>(sizeof(FluidParticles)), static_cast<std::uint32_t>(sizeof(WallParticles)),
-     static_cast<std::uint32_t>(sizeof(WallTerms)), static_cast<std::uint32_t>(sizeof(PluginInfo)),
-     static_cast<std::uint32_t>(sizeof(ParameterSet))}};
+  {
+    static_cast<std::uint32_t>(sizeof(SetupContext)), static_cast<std::uint32_t>(sizeof(StepContext)),
+        static_cast<std::uint32_t>(sizeof(FluidParticles)), static_cast<std::uint32_t>(sizeof(WallParticles)),
+        static_cast<std::uint32_t>(sizeof(WallTerms)), static_cast<std::uint32_t>(sizeof(PluginInfo)),
+        static_cast<std::uint32_t>(sizeof(ParameterSet))
+  }
+};
 
 // "api 2, gcc 12, cxx11 abi 1, sizes SetupContext 24 StepContext 48 ..." for messages.
 inline std::string describe(const PluginAbiTag& t) {
-  static const char* names[7] = {"SetupContext", "StepContext", "FluidParticles", "WallParticles", "WallTerms", "PluginInfo", "ParameterSet"};
-  std::string s = "api " + std::to_string(t.api_version) + ", " + std::string(t.compiler, strnlen(t.compiler, sizeof t.compiler)) +
-                  " " + std::to_string(t.compiler_major) + ", cxx11 string abi " + std::to_string(t.cxx11_string_abi) + ", sizes";
+  static const char* names[7] = {"SetupContext", "StepContext", "FluidParticles", "WallParticles",
+                                 "WallTerms",    "PluginInfo",  "ParameterSet"};
+  std::string s = "api " + std::to_string(t.api_version) + ", " + std::string(t.compiler, strnlen(t.compiler, sizeof t.compiler)) + " " +
+                  std::to_string(t.compiler_major) + ", cxx11 string abi " + std::to_string(t.cxx11_string_abi) + ", sizes";
   for (int k = 0; k < 7; ++k) s += std::string(" ") + names[k] + " " + std::to_string(t.sizes[k]);
   return s;
 }

@@ -72,16 +72,16 @@ namespace wallbench {
 // (docs/writing-a-plugin.md "Containers"). Corners are the container's sharp corners
 // (geometry::Container::corners, turning angle above 30°), their angle measured through the fluid.
 struct ContainerSupport {
-  double min_corner_angle_deg = 0.0;   // the sharpest corner the treatment holds (0: any)
-  bool reentrant_corners = true;       // corners above 180° (a notch or step pointing into the fluid)
-  std::string limitation;              // why, with its source: printed with a refusal
+  double min_corner_angle_deg = 0.0;  // the sharpest corner the treatment holds (0: any)
+  bool reentrant_corners = true;      // corners above 180° (a notch or step pointing into the fluid)
+  std::string limitation;             // why, with its source: printed with a refusal
 };
 
 struct PluginInfo {
-  std::string name;        // the name used in scenarios (boundary.name, --boundary)
-  std::string version;     // the plugin's own version
-  std::string summary;     // one line: what the treatment does
-  std::string reference;   // full citation, with equation numbers
+  std::string name;       // the name used in scenarios (boundary.name, --boundary)
+  std::string version;    // the plugin's own version
+  std::string summary;    // one line: what the treatment does
+  std::string reference;  // full citation, with equation numbers
   std::vector<ParameterSpec> parameters;
   ContainerSupport containers;
 };
@@ -90,15 +90,15 @@ struct PluginInfo {
 struct SetupContext {
   const geometry::Container& container;
   const Physics& physics;
-  const FluidParticles& fluid;   // the initial fluid
+  const FluidParticles& fluid;  // the initial fluid
 };
 
 // Everything a plugin may read during a step.
 struct StepContext {
   const geometry::Container& container;
   const Physics& physics;
-  double time;         // time of the state being evaluated (s)
-  double dt;           // current step (s)
+  double time;  // time of the state being evaluated (s)
+  double dt;    // current step (s)
   std::int64_t step;
   // The core's fluid neighbour grid over `fluid`'s x, y (indices into the fluid arrays), current
   // for the fluid passed to the stage: refresh, wall terms, constraint, time step (API 3). Use
@@ -107,11 +107,11 @@ struct StepContext {
 };
 
 enum Stage : unsigned {
-  kStageWallParticles = 1u << 0,   // wall particles join the sums (refresh_wall_particles is called)
-  kStageAdvanceWall   = 1u << 1,   // advance_wall_particles is called after each step
-  kStageWallTerms     = 1u << 2,   // add_wall_terms is called in each evaluation
-  kStageConstraint    = 1u << 3,   // constrain is called after each step
-  kStageTimeStep      = 1u << 4,   // max_time_step is consulted
+  kStageWallParticles = 1u << 0,  // wall particles join the sums (refresh_wall_particles is called)
+  kStageAdvanceWall = 1u << 1,    // advance_wall_particles is called after each step
+  kStageWallTerms = 1u << 2,      // add_wall_terms is called in each evaluation
+  kStageConstraint = 1u << 3,     // constrain is called after each step
+  kStageTimeStep = 1u << 4,       // max_time_step is consulted
 };
 
 // BOOST_SYMBOL_VISIBLE: plugins build with hidden visibility; the type's vtable and typeinfo must
@@ -141,9 +141,7 @@ class BOOST_SYMBOL_VISIBLE BoundaryTreatment {
   virtual void constrain(const StepContext&, FluidParticles&) {}
 
   // An upper bound on the step this treatment can take (stiff repulsive forces).
-  virtual double max_time_step(const StepContext&, const FluidParticles&) const {
-    return std::numeric_limits<double>::infinity();
-  }
+  virtual double max_time_step(const StepContext&, const FluidParticles&) const { return std::numeric_limits<double>::infinity(); }
 
   // Stage 5. Internal state for checkpoints (anything not in FluidParticles/WallParticles).
   virtual nlohmann::json save_state() const { return nlohmann::json::object(); }

@@ -15,16 +15,14 @@
 #include "wallbench/plugin_api.hpp"
 
 // The class needs a static `PluginInfo info()` and a constructor taking `const wallbench::ParameterSet&`.
-#define WALLBENCH_REGISTER_PLUGIN(PluginClass)                                                    \
-  namespace wallbench_plugin_entry {                                                              \
-  const std::uint32_t api_version = WALLBENCH_PLUGIN_API_VERSION;                                 \
-  const ::wallbench::PluginAbiTag abi_tag = ::wallbench::kPluginAbiTag;                           \
-  ::wallbench::PluginInfo plugin_info() { return PluginClass::info(); }                           \
-  ::wallbench::BoundaryTreatment* create(const ::wallbench::ParameterSet& params) {               \
-    return new PluginClass(params);                                                               \
-  }                                                                                               \
-  }                                                                                               \
-  BOOST_DLL_ALIAS(wallbench_plugin_entry::api_version, wallbench_api_version)                     \
-  BOOST_DLL_ALIAS(wallbench_plugin_entry::abi_tag, wallbench_abi_tag)                             \
-  BOOST_DLL_ALIAS(wallbench_plugin_entry::plugin_info, wallbench_plugin_info)                     \
+#define WALLBENCH_REGISTER_PLUGIN(PluginClass)                                                                        \
+  namespace wallbench_plugin_entry {                                                                                  \
+  const std::uint32_t api_version = WALLBENCH_PLUGIN_API_VERSION;                                                     \
+  const ::wallbench::PluginAbiTag abi_tag = ::wallbench::kPluginAbiTag;                                               \
+  ::wallbench::PluginInfo plugin_info() { return PluginClass::info(); }                                               \
+  ::wallbench::BoundaryTreatment* create(const ::wallbench::ParameterSet& params) { return new PluginClass(params); } \
+  }                                                                                                                   \
+  BOOST_DLL_ALIAS(wallbench_plugin_entry::api_version, wallbench_api_version)                                         \
+  BOOST_DLL_ALIAS(wallbench_plugin_entry::abi_tag, wallbench_abi_tag)                                                 \
+  BOOST_DLL_ALIAS(wallbench_plugin_entry::plugin_info, wallbench_plugin_info)                                         \
   BOOST_DLL_ALIAS(wallbench_plugin_entry::create, wallbench_create)

@@ -47,8 +47,7 @@ class PluginHost {
   // earlier ones (so a user's plugin can shadow a bundled one; the replacement is reported in
   // `shadowed()`). Broken libraries found by folder scanning are reported in `problems()`;
   // explicit files that fail are errors.
-  void discover(const std::vector<std::filesystem::path>& extra_folders,
-                const std::vector<std::filesystem::path>& explicit_files);
+  void discover(const std::vector<std::filesystem::path>& extra_folders, const std::vector<std::filesystem::path>& explicit_files);
 
   const std::vector<std::shared_ptr<LoadedPlugin>>& plugins() const { return plugins_; }
   const std::vector<std::string>& problems() const { return problems_; }

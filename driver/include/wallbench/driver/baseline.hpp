@@ -18,11 +18,11 @@ namespace wallbench::driver {
 
 struct Check {
   std::string plugin;
-  std::string name;          // "status", "escaped_total", "energy_residual_rel", ...
+  std::string name;  // "status", "escaped_total", "energy_residual_rel", ...
   bool passed = true;
   bool skipped = false;
-  std::string message;       // what was measured against what
-  double seconds = 0.0;      // the case's wall time (reported on its first check)
+  std::string message;   // what was measured against what
+  double seconds = 0.0;  // the case's wall time (reported on its first check)
 };
 
 // Reads and validates a baseline file; throws InputError (unknown keys, wrong types, a band with
@@ -32,8 +32,7 @@ nlohmann::json load_baseline(const std::filesystem::path& file);
 // Checks every finished case against the baseline. `all_selected`: the comparison ran every
 // discovered plugin, so a plugin named in the baseline but absent from the run is a failure
 // (it disappeared) rather than a skip.
-std::vector<Check> check_against_baseline(const nlohmann::json& baseline, const std::vector<CaseResult>& results,
-                                          bool all_selected);
+std::vector<Check> check_against_baseline(const nlohmann::json& baseline, const std::vector<CaseResult>& results, bool all_selected);
 
 // Without a baseline, --junit still reports whether each case ran to a good status.
 std::vector<Check> status_only_checks(const std::vector<CaseResult>& results);

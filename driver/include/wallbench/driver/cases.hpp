@@ -25,24 +25,24 @@ int status_severity(const std::string& status);
 // One value of each --sweep key that applies to the case's plugin (docs/compare.md "Sweeps"):
 // the scenario key as given, the short name the tables show, and the value (JSON).
 struct SweepValue {
-  std::string key;     // e.g. boundary.params_by_plugin.lennard_jones.D
-  std::string name;    // column header, e.g. D
+  std::string key;   // e.g. boundary.params_by_plugin.lennard_jones.D
+  std::string name;  // column header, e.g. D
   nlohmann::json value;
 };
 
 struct CaseSpec {
   std::string boundary;
-  std::string scenario;                // the scenario's name (several scenarios: which one)
-  std::vector<SweepValue> sweep;       // empty without --sweep (or when no sweep key applies)
+  std::string scenario;           // the scenario's name (several scenarios: which one)
+  std::vector<SweepValue> sweep;  // empty without --sweep (or when no sweep key applies)
   // The row's name in the tables and logs: the boundary, then its sweep values, e.g.
   // "lennard_jones D=0.5" (just the boundary without a sweep).
   std::string label() const;
-  double estimate = 0.0;               // particle-steps the run is estimated to need (0: unknown)
-  int level = 0;                       // refinement level; 0 is the comparison itself
-  double dx = 0.0;                     // the fluid spacing of this case (m)
-  std::filesystem::path out_dir;       // DIR/<boundary> (level 0) or DIR/refine/dx_<dx>/<boundary>
-  std::vector<std::string> run_args;   // argv after the executable name, starting with "run"
-  double timeout_s = 0.0;              // wall-clock limit, <= 0: none
+  double estimate = 0.0;              // particle-steps the run is estimated to need (0: unknown)
+  int level = 0;                      // refinement level; 0 is the comparison itself
+  double dx = 0.0;                    // the fluid spacing of this case (m)
+  std::filesystem::path out_dir;      // DIR/<boundary> (level 0) or DIR/refine/dx_<dx>/<boundary>
+  std::vector<std::string> run_args;  // argv after the executable name, starting with "run"
+  double timeout_s = 0.0;             // wall-clock limit, <= 0: none
   int threads = 1;
   // `compare --resume`: the case continues from the checkpoints in out_dir (its run args end in
   // --resume out_dir), so the scheduler must not clear the folder first.
@@ -52,11 +52,11 @@ struct CaseSpec {
 struct CaseResult {
   CaseSpec spec;
   std::string status = "interrupted";
-  int exit_code = -1;                  // child's exit code, -1 when it did not exit normally
-  int signal = 0;                      // signal that ended the child (ours for timeouts)
-  double elapsed_s = 0.0;              // wall clock seen by the driver
-  std::string note;                    // one line why (signal name, last log line, ...)
-  nlohmann::json summary;              // the run's summary.json, null when absent/unreadable
+  int exit_code = -1;      // child's exit code, -1 when it did not exit normally
+  int signal = 0;          // signal that ended the child (ours for timeouts)
+  double elapsed_s = 0.0;  // wall clock seen by the driver
+  std::string note;        // one line why (signal name, last log line, ...)
+  nlohmann::json summary;  // the run's summary.json, null when absent/unreadable
   bool finished() const { return status != "interrupted"; }
 };
 

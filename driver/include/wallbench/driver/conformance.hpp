@@ -61,8 +61,8 @@ struct Figure {
 };
 
 struct CheckResult {
-  std::string check;               // "hydrostatic", "impact_single", ...
-  std::string command;             // the run(s) it made, for the record
+  std::string check;    // "hydrostatic", "impact_single", ...
+  std::string command;  // the run(s) it made, for the record
   std::vector<Figure> figures;
   std::vector<std::string> problems;  // failures that are not a figure (run failed, info missing, ...)
   std::vector<std::string> notes;     // printed, never failing (an open finding)
@@ -71,11 +71,11 @@ struct CheckResult {
 };
 
 struct CheckContext {
-  std::string wallbench_exe;            // the `wallbench` binary that runs the cases
-  std::filesystem::path plugin_library; // the library under test
-  std::string plugin_name;              // its PluginInfo name
+  std::string wallbench_exe;              // the `wallbench` binary that runs the cases
+  std::filesystem::path plugin_library;   // the library under test
+  std::string plugin_name;                // its PluginInfo name
   std::filesystem::path experiments_dir;  // holds hydrostatic.json and dam_break.json
-  std::filesystem::path work_dir;       // one sub-folder per check
+  std::filesystem::path work_dir;         // one sub-folder per check
   Bounds bounds;
   double case_timeout_s = 600.0;
 };

@@ -11,7 +11,6 @@ namespace wallbench::driver {
 // "conformance/bounds.json", "templates/plugin"), or an empty path when neither copy exists.
 //   installed:   <exe dir>/../share/wallbench/<relative>
 //   source tree: <source>/<source_relative>  (empty source_relative: <source>/<relative>)
-std::filesystem::path find_installed_file(const std::filesystem::path& relative,
-                                          const std::filesystem::path& source_relative = {});
+std::filesystem::path find_installed_file(const std::filesystem::path& relative, const std::filesystem::path& source_relative = {});
 
 }  // namespace wallbench::driver

@@ -17,11 +17,11 @@ struct ComparisonContext {
   std::string scenario_path;
   double dx = 0.0;
   double t_end = 0.0;
-  bool symmetric = false;              // the scenario says horizontal momentum must stay ~0
-  std::vector<std::string> sets;       // --set overrides passed to every run
-  std::vector<std::string> sweeps;     // --sweep KEY=values, as given
+  bool symmetric = false;           // the scenario says horizontal momentum must stay ~0
+  std::vector<std::string> sets;    // --set overrides passed to every run
+  std::vector<std::string> sweeps;  // --sweep KEY=values, as given
   int jobs = 1;
-  int ranks = 1;                       // MPI ranks the cases were spread over (1: this process alone)
+  int ranks = 1;  // MPI ranks the cases were spread over (1: this process alone)
   int threads_per_case = 1;
   std::vector<std::string> interrupted;  // boundaries whose case did not finish
 };
@@ -31,12 +31,10 @@ struct ComparisonContext {
 nlohmann::json case_row(const CaseResult& r);
 
 // Writes comparison.json/.csv/.md for `results` (level-0 cases) into `dir`; returns the markdown.
-std::string write_comparison_tables(const std::filesystem::path& dir, const ComparisonContext& ctx,
-                                    const std::vector<CaseResult>& results);
+std::string write_comparison_tables(const std::filesystem::path& dir, const ComparisonContext& ctx, const std::vector<CaseResult>& results);
 
 // Writes refinement.md/.csv/.json for `results` (all levels) into `dir`; returns the markdown.
-std::string write_refinement_tables(const std::filesystem::path& dir, const ComparisonContext& ctx,
-                                    const std::vector<CaseResult>& results);
+std::string write_refinement_tables(const std::filesystem::path& dir, const ComparisonContext& ctx, const std::vector<CaseResult>& results);
 
 // A study of several scenarios: each scenario's level-0 results, and its folder.
 struct StudyScenario {

@@ -32,7 +32,8 @@ class StopSignalGuard {
   StopSignalGuard& operator=(const StopSignalGuard&) = delete;
 
  private:
-  struct sigaction old_int_ {}, old_term_ {};
+  struct sigaction old_int_ {
+  }, old_term_{};
 };
 
 using ProgressFn = std::function<void(const CaseResult&, std::size_t done, std::size_t total)>;
@@ -60,8 +61,8 @@ class LocalProcessScheduler {
   // Results are in the order of `cases`; the cases start longest first (CaseSpec::estimate, ties
   // in the given order). `remote` (may be null) takes cases from the same queue; `tick` (may be
   // empty) is called on every turn of the loop (an MPI worker watches for rank 0's stop there).
-  std::vector<CaseResult> run(const std::vector<CaseSpec>& cases, const ProgressFn& progress = {},
-                              RemoteSlots* remote = nullptr, const std::function<void()>& tick = {});
+  std::vector<CaseResult> run(const std::vector<CaseSpec>& cases, const ProgressFn& progress = {}, RemoteSlots* remote = nullptr,
+                              const std::function<void()>& tick = {});
 
  private:
   std::string exe_;
@@ -71,7 +72,7 @@ class LocalProcessScheduler {
 // Runs `exe args...` to completion, capturing stdout; stderr is captured too. Returns the exit
 // status as from waitpid. Used for `wallbench plugins --json` and the plot script.
 struct CapturedRun {
-  int exit_code = -1;      // -1 when it could not start or was killed
+  int exit_code = -1;  // -1 when it could not start or was killed
   std::string out, err;
 };
 CapturedRun run_capture(const std::string& exe, const std::vector<std::string>& args);

@@ -19,22 +19,22 @@ namespace wallbench::geometry {
 
 // The answer to "where is the nearest wall point".
 struct WallPoint {
-  Point2 point;        // closest point on the curve
-  Point2 normal;       // unit normal at that point, pointing INTO the container
-  Point2 tangent;      // unit tangent, counter-clockwise along the curve (tangent = rot(-90°) normal)
-  double distance;     // signed distance of the query point: > 0 inside, < 0 outside
-  double arc_length;   // curve parameter s of the closest point, in [0, perimeter)
-  int segment;         // index of the polyline segment holding the closest point
+  Point2 point;       // closest point on the curve
+  Point2 normal;      // unit normal at that point, pointing INTO the container
+  Point2 tangent;     // unit tangent, counter-clockwise along the curve (tangent = rot(-90°) normal)
+  double distance;    // signed distance of the query point: > 0 inside, < 0 outside
+  double arc_length;  // curve parameter s of the closest point, in [0, perimeter)
+  int segment;        // index of the polyline segment holding the closest point
 };
 
 // One wall sample produced by equal-arc-length sampling.
 struct WallSample {
   Point2 point;
-  Point2 normal;       // inward unit normal (the average of the two segment normals at a vertex)
+  Point2 normal;  // inward unit normal (the average of the two segment normals at a vertex)
   Point2 tangent;
-  double arc_length;   // s along the curve that was sampled
-  double spacing_prev; // distance to the previous sample along the curve (closed curve: wraps)
-  double spacing_next; // distance to the next sample
+  double arc_length;    // s along the curve that was sampled
+  double spacing_prev;  // distance to the previous sample along the curve (closed curve: wraps)
+  double spacing_next;  // distance to the next sample
 };
 
 // A sharp corner of the wall: a vertex where the curve turns by more than the corner threshold.
@@ -54,8 +54,7 @@ class Container {
   static std::shared_ptr<const Container> from_json(const nlohmann::json& spec, const std::string& where);
 
   // Convenience constructors (also used by tests).
-  static std::shared_ptr<const Container> box(double width, double height, Point2 origin = {0, 0},
-                                              double rotation_deg = 0.0);
+  static std::shared_ptr<const Container> box(double width, double height, Point2 origin = {0, 0}, double rotation_deg = 0.0);
   static std::shared_ptr<const Container> polygon(std::vector<Point2> points);  // any orientation
   static std::shared_ptr<const Container> catenary_well(const CatenaryWellShape& shape);
 
@@ -83,7 +82,7 @@ class Container {
   // the threshold sample_by_arc_length uses), bounding box, lengths.
   virtual const std::vector<Point2>& vertices() const = 0;
   virtual std::vector<Corner> corners(double corner_angle_deg = 30.0) const = 0;
-  virtual Point2 lower_left() const = 0;   // bounding box
+  virtual Point2 lower_left() const = 0;  // bounding box
   virtual Point2 upper_right() const = 0;
   virtual double perimeter() const = 0;
   virtual double area() const = 0;

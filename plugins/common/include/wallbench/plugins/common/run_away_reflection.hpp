@@ -80,8 +80,12 @@ class RunAwayReflection {
       }
       if (returned) {
         ++count;
-        f.x[i] = p.x; f.y[i] = p.y; f.vx[i] = v.x; f.vy[i] = v.y;
-        last_x_[k] = p.x; last_y_[k] = p.y;
+        f.x[i] = p.x;
+        f.y[i] = p.y;
+        f.vx[i] = v.x;
+        f.vy[i] = v.y;
+        last_x_[k] = p.x;
+        last_y_[k] = p.y;
         clearance_[k] = -1.0;  // re-measure next step
       } else {
         clearance_[k] = container.signed_distance(p);

@@ -24,15 +24,15 @@ inline int layers_for_support(const Physics& ph, double offset, double layer_spa
 
 // Appends `layers` layers to `wall` (mass ρ0 dx², density ρ0, pressure 0, sound speed c0, velocity
 // 0: a fixed wall), layer index k in `wall.layer`.
-inline void place_wall_layers(const geometry::Container& container, const Physics& ph, int layers, double offset,
-                              double layer_spacing, double spacing, WallParticles& wall) {
+inline void place_wall_layers(const geometry::Container& container, const Physics& ph, int layers, double offset, double layer_spacing,
+                              double spacing, WallParticles& wall) {
   for (int k = 0; k < layers; ++k) {
     const double d = (offset + k * layer_spacing) * ph.dx;
     const auto curve = d > 0 ? container.offset(d) : nullptr;
     const auto& layer = curve ? *curve : container;
     for (const auto& s : layer.sample_by_arc_length(spacing * ph.dx))
-      wall.push_back(s.point.x, s.point.y, 0.0, 0.0, ph.eos.rho0, ph.eos.pressure(ph.eos.rho0), ph.eos.c0, ph.fluid_mass,
-                     s.normal.x, s.normal.y, k, -1);
+      wall.push_back(s.point.x, s.point.y, 0.0, 0.0, ph.eos.rho0, ph.eos.pressure(ph.eos.rho0), ph.eos.c0, ph.fluid_mass, s.normal.x,
+                     s.normal.y, k, -1);
   }
 }
 

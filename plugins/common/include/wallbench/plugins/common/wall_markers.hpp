@@ -26,13 +26,13 @@
 namespace wallbench::plugins::common {
 
 struct WallMarkers {
-  std::vector<double> x, y;             // position (m)
-  std::vector<double> nx, ny;           // inward unit normal
-  std::vector<double> tx, ty;           // unit tangent, counter-clockwise along the curve
-  std::vector<double> db_prev, db_next; // distance to the previous / next marker along the line (m)
-  std::vector<double> elevation;        // height above the container's lowest point along −g (m)
+  std::vector<double> x, y;              // position (m)
+  std::vector<double> nx, ny;            // inward unit normal
+  std::vector<double> tx, ty;            // unit tangent, counter-clockwise along the curve
+  std::vector<double> db_prev, db_next;  // distance to the previous / next marker along the line (m)
+  std::vector<double> elevation;         // height above the container's lowest point along −g (m)
   NeighbourGrid grid;
-  double reach = 0.0;                   // search radius the grid serves (m)
+  double reach = 0.0;  // search radius the grid serves (m)
 
   std::size_t size() const { return x.size(); }
 
@@ -48,14 +48,25 @@ struct WallMarkers {
     const geometry::Point2 up = gmag > 0 ? g * (-1.0 / gmag) : geometry::Point2{0.0, 1.0};
     const double lowest = container.lowest_height(g);
     const std::size_t n = samples.size();
-    x.resize(n); y.resize(n); nx.resize(n); ny.resize(n); tx.resize(n); ty.resize(n);
-    db_prev.resize(n); db_next.resize(n); elevation.resize(n);
+    x.resize(n);
+    y.resize(n);
+    nx.resize(n);
+    ny.resize(n);
+    tx.resize(n);
+    ty.resize(n);
+    db_prev.resize(n);
+    db_next.resize(n);
+    elevation.resize(n);
     for (std::size_t b = 0; b < n; ++b) {
       const auto& s = samples[b];
-      x[b] = s.point.x; y[b] = s.point.y;
-      nx[b] = s.normal.x; ny[b] = s.normal.y;
-      tx[b] = s.tangent.x; ty[b] = s.tangent.y;
-      db_prev[b] = s.spacing_prev; db_next[b] = s.spacing_next;
+      x[b] = s.point.x;
+      y[b] = s.point.y;
+      nx[b] = s.normal.x;
+      ny[b] = s.normal.y;
+      tx[b] = s.tangent.x;
+      ty[b] = s.tangent.y;
+      db_prev[b] = s.spacing_prev;
+      db_next[b] = s.spacing_next;
       elevation[b] = up.dot(s.point) - lowest;
     }
     reach = search_reach;
