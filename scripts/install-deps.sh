@@ -4,7 +4,7 @@
 set -euo pipefail
 packages=(
   build-essential cmake
-  libeigen3-dev                 # Eigen: small fixed-size vectors in the core
+  libeigen3-dev                 # Eigen: small dense linear algebra (mdbc's corrected interpolation, least-squares fits)
   libboost-dev libboost-filesystem-dev   # Boost.DLL (plugin host)
   nlohmann-json3-dev            # scenario and output JSON
   libcgal-dev libgmp-dev libmpfr-dev     # CGAL wall geometry

@@ -5,15 +5,18 @@
 #include <limits>
 #include <stdexcept>
 
+#include <Eigen/Dense>
+
 namespace wallbench::field_validation {
 
 namespace {
 
 using Curve = std::vector<std::pair<double, double>>;
 
-// Ordinary least squares y = a + b x (Gauss; e.g. Press et al., Numerical Recipes, §15.2), in the
-// centred form b = Σ(x − x̄)(y − ȳ) / Σ(x − x̄)², a = ȳ − b x̄, which avoids the cancellation of
-// the raw-moment form Σxy − n x̄ ȳ when x̄ is large compared with the spread of x.
+// Ordinary least squares y = a + b x (Gauss; e.g. Press et al., Numerical Recipes, §15.2), solved by
+// Eigen's column-pivoting Householder QR on the centred design matrix [1, x − x̄]: QR never forms
+// the normal equations (whose condition number is the square of the design's), and the centring
+// keeps the two columns orthogonal when x̄ is large compared with the spread of x.
 struct LineFit {
   double a = NAN, b = NAN;
   int n = 0;
@@ -33,22 +36,14 @@ class LineAccumulator {
     if (f.n < min_points || f.n < 2) return f;
     const auto [lo, hi] = std::minmax_element(xs_.begin(), xs_.end());
     if (!(*hi > *lo)) return f;  // exact test on the range: a mean of equal values need not round back
-    double xm = 0, ym = 0;
-    for (int i = 0; i < f.n; ++i) {
-      xm += xs_[i];
-      ym += ys_[i];
-    }
-    xm /= f.n;
-    ym /= f.n;
-    double sxx = 0, sxy = 0;
-    for (int i = 0; i < f.n; ++i) {
-      const double dx = xs_[i] - xm;
-      sxx += dx * dx;
-      sxy += dx * (ys_[i] - ym);
-    }
-    if (!(sxx > 0)) return f;
-    f.b = sxy / sxx;
-    f.a = ym - f.b * xm;
+    const Eigen::Map<const Eigen::VectorXd> x(xs_.data(), f.n), y(ys_.data(), f.n);
+    const double xm = x.mean();
+    Eigen::MatrixXd design(f.n, 2);
+    design.col(0).setOnes();
+    design.col(1) = x.array() - xm;
+    const Eigen::Vector2d c = design.colPivHouseholderQr().solve(y);
+    f.b = c(1);
+    f.a = c(0) - f.b * xm;
     return f;
   }
 
