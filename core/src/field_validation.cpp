@@ -13,10 +13,14 @@ namespace {
 
 using Curve = std::vector<std::pair<double, double>>;
 
-// Ordinary least squares y = a + b x (Gauss; e.g. Press et al., Numerical Recipes, §15.2), solved by
-// Eigen's column-pivoting Householder QR on the centred design matrix [1, x − x̄]: QR never forms
-// the normal equations (whose condition number is the square of the design's), and the centring
-// keeps the two columns orthogonal when x̄ is large compared with the spread of x.
+// Ordinary least squares y = a + b x (Gauss; e.g. Press et al., Numerical Recipes, §15.2): the normal
+// equations of the centred design [1, x − x̄], summed in a fixed order into an Eigen 2×2 system and
+// solved by its LDLᵀ factorisation. The centring makes the system diagonal up to round-off (its
+// condition is that of the data, not that of a raw-moment system with a large x̄), so nothing is
+// lost against a QR of the whole design. Fixed-size Eigen objects and one summation order make the
+// result a function of the data alone: a dynamic-size QR tried first gave a front slope differing
+// in its last bit between a run and its resumed twin on the same points (measured; most likely its
+// vectorised loops follow the heap alignment of the data).
 struct LineFit {
   double a = NAN, b = NAN;
   int n = 0;
@@ -36,12 +40,18 @@ class LineAccumulator {
     if (f.n < min_points || f.n < 2) return f;
     const auto [lo, hi] = std::minmax_element(xs_.begin(), xs_.end());
     if (!(*hi > *lo)) return f;  // exact test on the range: a mean of equal values need not round back
-    const Eigen::Map<const Eigen::VectorXd> x(xs_.data(), f.n), y(ys_.data(), f.n);
-    const double xm = x.mean();
-    Eigen::MatrixXd design(f.n, 2);
-    design.col(0).setOnes();
-    design.col(1) = x.array() - xm;
-    const Eigen::Vector2d c = design.colPivHouseholderQr().solve(y);
+    double xm = 0.0;
+    for (const double x : xs_) xm += x;
+    xm /= f.n;
+    Eigen::Matrix2d normal = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d rhs = Eigen::Vector2d::Zero();
+    for (int i = 0; i < f.n; ++i) {
+      const Eigen::Vector2d row(1.0, xs_[i] - xm);
+      normal.noalias() += row * row.transpose();
+      rhs.noalias() += row * ys_[i];
+    }
+    if (!(normal(1, 1) > 0.0)) return f;
+    const Eigen::Vector2d c = normal.ldlt().solve(rhs);
     f.b = c(1);
     f.a = c(0) - f.b * xm;
     return f;
