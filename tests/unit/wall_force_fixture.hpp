@@ -14,24 +14,12 @@
 #include "wallbench/geometry/container.hpp"
 #include "wallbench/host/plugin_host.hpp"
 #include "wallbench/plugin_api.hpp"
+#include "wall_test_physics.hpp"
 
 namespace wallbench::test {
 
-// Physics of a dam-break-like case at dx = 0.02 (h = 1.3 dx, c0 = 10√(2gH), H = 1 m).
-inline Physics force_test_physics() {
-  Physics ph;
-  ph.dx = 0.02;
-  ph.h = 1.3 * ph.dx;
-  ph.kernel.type = Kernel::Type::wendland_c2;
-  ph.kernel.h = ph.h;
-  ph.gx = 0.0;
-  ph.gy = -9.81;
-  ph.max_fall_height = 1.0;
-  ph.eos.rho0 = 1000.0;
-  ph.eos.c0 = 10.0 * std::sqrt(2.0 * 9.81 * 1.0);
-  ph.fluid_mass = ph.eos.rho0 * ph.dx * ph.dx;
-  return ph;
-}
+// A dam-break-like case with H = 1 m (wall_test_physics.hpp).
+inline Physics force_test_physics() { return wall_test_physics(1.0); }
 
 class WallForceProbe {
  public:

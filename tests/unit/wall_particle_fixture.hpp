@@ -7,6 +7,7 @@
 
 #include "wallbench/geometry/container.hpp"
 #include "wallbench/plugin_api.hpp"
+#include "wall_test_physics.hpp"
 
 namespace wallbench::test {
 
@@ -18,28 +19,12 @@ struct WallCase {
   double depth = 0.0;
 };
 
-// dx = 0.02, h = 1.3 dx, Wendland C2, c0 = 10√(2gH) for H = depth.
-inline Physics wall_case_physics(double depth) {
-  Physics ph;
-  ph.dx = 0.02;
-  ph.h = 1.3 * ph.dx;
-  ph.kernel.type = Kernel::Type::wendland_c2;
-  ph.kernel.h = ph.h;
-  ph.gx = 0.0;
-  ph.gy = -9.81;
-  ph.max_fall_height = depth;
-  ph.eos.rho0 = 1000.0;
-  ph.eos.c0 = 10.0 * std::sqrt(2.0 * 9.81 * depth);
-  ph.fluid_mass = ph.eos.rho0 * ph.dx * ph.dx;
-  return ph;
-}
-
 // A lattice filling [0, width] × [0, depth] of a width × 2·depth box, at rest; `rho_of(x, y)` gives the
 // density (default: hydrostatic Tait), p = EOS(ρ) unless `p_of` is given.
 inline WallCase make_wall_case(double width, double depth, std::function<double(double, double)> rho_of = {},
                                std::function<double(double, double)> p_of = {}) {
   WallCase c;
-  c.ph = wall_case_physics(depth);
+  c.ph = wall_test_physics(depth);
   c.depth = depth;
   c.box = geometry::Container::box(width, 2.0 * depth);
   const auto& eos = c.ph.eos;
