@@ -62,4 +62,19 @@ void check_moving_wall_support(const LoadedPlugin& plugin, const std::string& wh
           ", or remove the motion (docs/writing-a-plugin.md \"Moving walls\")");
 }
 
+void check_wall_body_support(const LoadedPlugin& plugin, const std::string& where,
+                             const std::vector<std::shared_ptr<LoadedPlugin>>& candidates) {
+  const MovingWallSupport& support = plugin.info().moving_walls;
+  if (support.bodies) return;
+  std::string alternatives;
+  for (const auto& other : candidates)
+    if (other->info().moving_walls.bodies) alternatives += (alternatives.empty() ? "" : ", ") + other->info().name;
+  throw UnsupportedContainer(
+      where,
+      "plugin '" + plugin.info().name + "' does not support wall bodies besides the container" +
+          (support.bodies_limitation.empty() ? " (it declares none)" : " (" + support.bodies_limitation + ")"),
+      (alternatives.empty() ? std::string("remove the bodies") : "use a plugin that supports them (" + alternatives + ")") +
+          ", or remove \"bodies\" (docs/writing-a-plugin.md \"Wall bodies\")");
+}
+
 }  // namespace wallbench

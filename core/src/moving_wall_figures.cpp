@@ -126,6 +126,15 @@ ExtraColumns::ExtraColumns(const Scenario& s) {
                           "container_angle", "relative_speed_max"})
       names.push_back(n);
   }
+  if (!s.container_motion.moves() && s.walls_move()) {
+    drive = names.size();
+    names.push_back("drive_work");
+  }
+  if (!s.bodies.empty()) {
+    bodies = names.size();
+    for (const auto& b : s.bodies)
+      for (const char* n : {"_fx", "_fy", "_moment", "_dx", "_dy", "_angle"}) names.push_back(b.name + n);
+  }
   if (!s.surface_probes.empty()) {
     surface = names.size();
     for (const auto& p : s.surface_probes) names.push_back("surface_" + p.name);
@@ -147,16 +156,36 @@ void sample_extra_columns(const Simulation& sim, const FluidParticles& tank, con
     const std::vector<double> v = {sim.ledger().drive_work, fx, fy, moment, k.displacement.x, k.displacement.y, k.angle, std::sqrt(speed2)};
     std::copy(v.begin(), v.end(), r.extra.begin() + static_cast<std::ptrdiff_t>(layout.container));
   }
+  if (layout.drive != ExtraColumns::npos) r.extra[layout.drive] = sim.ledger().drive_work;
+  if (layout.bodies != ExtraColumns::npos) {
+    const auto& bodies = sim.wall_motion().bodies;
+    for (std::size_t b = 1; b < bodies.size(); ++b) {
+      double fx = 0.0, fy = 0.0, moment = 0.0;
+      sim.body_load(b, fx, fy, moment);
+      const BodyKinematics& k = bodies[b].kinematics;
+      const std::vector<double> v = {fx, fy, moment, k.displacement.x, k.displacement.y, k.angle};
+      std::copy(v.begin(), v.end(), r.extra.begin() + static_cast<std::ptrdiff_t>(layout.bodies + 6 * (b - 1)));
+    }
+  }
   if (layout.surface == ExtraColumns::npos) return;
   const auto elevations = surface_elevations(sim, tank);
   std::copy(elevations.begin(), elevations.end(), r.extra.begin() + static_cast<std::ptrdiff_t>(layout.surface));
   if (layout.accelerating != ExtraColumns::npos) accelerating_tank_row(sim, tank, elevations, &r.extra[layout.accelerating]);
 }
 
-json moving_wall_summary(const ExtraColumns& layout, const std::vector<SeriesRow>& rows, const EnergyLedger& L, double e0) {
+json moving_wall_summary(const Scenario& s, const ExtraColumns& layout, const std::vector<SeriesRow>& rows, const EnergyLedger& L,
+                         double e0) {
+  json bodies = json::object();
+  for (std::size_t b = 0; layout.bodies != ExtraColumns::npos && b < s.bodies.size(); ++b) {
+    double loads[3] = {0.0, 0.0, 0.0};
+    for (const auto& r : rows)
+      for (std::size_t k = 0; k < 3 && layout.bodies + 6 * b + k < r.extra.size(); ++k)
+        loads[k] = std::max(loads[k], std::abs(r.extra[layout.bodies + 6 * b + k]));
+    bodies[s.bodies[b].name] = {{"fx_abs_max", loads[0]}, {"fy_abs_max", loads[1]}, {"moment_abs_max", loads[2]}};
+  }
   double fx = 0.0, fy = 0.0, moment = 0.0, speed = 0.0, speed_final = NAN;
   for (const auto& r : rows) {
-    if (layout.container + 7 >= r.extra.size()) continue;
+    if (layout.container == ExtraColumns::npos || layout.container + 7 >= r.extra.size()) continue;
     fx = std::max(fx, std::abs(r.extra[layout.container + 1]));
     fy = std::max(fy, std::abs(r.extra[layout.container + 2]));
     moment = std::max(moment, std::abs(r.extra[layout.container + 3]));
@@ -170,7 +199,8 @@ json moving_wall_summary(const ExtraColumns& layout, const std::vector<SeriesRow
           {"container_fy_abs_max", fy},
           {"container_moment_abs_max", moment},
           {"relative_speed_max", speed},
-          {"relative_speed_final", finite_or_null(speed_final)}};
+          {"relative_speed_final", finite_or_null(speed_final)},
+          {"bodies", bodies}};
 }
 
 void moving_wall_validation(const Scenario& s, const ExtraColumns& layout, const std::vector<SeriesRow>& rows, std::size_t particles,

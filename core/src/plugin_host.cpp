@@ -135,7 +135,9 @@ nlohmann::json LoadedPlugin::describe() const {
       {"containers",
        {{"min_corner_angle_deg", c.min_corner_angle_deg}, {"reentrant_corners", c.reentrant_corners}, {"limitation", c.limitation}}},
       {"moving_walls",
-       {{"supported", info_.moving_walls.supported}, {"form", info_.moving_walls.form}, {"limitation", info_.moving_walls.limitation}}}};
+       {{"supported", info_.moving_walls.supported}, {"form", info_.moving_walls.form}, {"limitation", info_.moving_walls.limitation},
+         {"bodies", info_.moving_walls.bodies},
+         {"bodies_limitation", info_.moving_walls.bodies_limitation}}}};
 }
 
 std::shared_ptr<LoadedPlugin> PluginHost::load(const fs::path& library) {

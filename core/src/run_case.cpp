@@ -452,6 +452,15 @@ int run_case(const RunOptions& opt) {
     check_container_support(*plugin, *scenario.container, opt.scenario.string() + ": /container", host.plugins());
     if (scenario.container_motion.moves())
       check_moving_wall_support(*plugin, opt.scenario.string() + ": /container/motion", host.plugins());
+    if (!scenario.bodies.empty()) {
+      bool moving = false;
+      for (const auto& b : scenario.bodies) moving = moving || b.motion.moves();
+      if (moving) check_moving_wall_support(*plugin, opt.scenario.string() + ": /bodies", host.plugins());
+      check_wall_body_support(*plugin, opt.scenario.string() + ": /bodies", host.plugins());
+      for (std::size_t b = 0; b < scenario.bodies.size(); ++b)
+        check_container_support(*plugin, *scenario.bodies[b].shape, opt.scenario.string() + ": /bodies/" + std::to_string(b) + "/shape",
+                                host.plugins());
+    }
     if (resumed.is_null())
       sim.initialise();  // includes the fair start (docs/core.md)
     else
@@ -745,7 +754,7 @@ int run_case(const RunOptions& opt) {
                     {"integrate", prof.integrate},
                     {"diagnostics", prof.diagnostics}}},
                   {"frames", vtk ? vtk->frames() : 0}};
-  if (sim.walls_move()) summary["moving_walls"] = moving_wall_summary(layout, rows, L, e0);
+  if (sim.walls_move() || !scenario.bodies.empty()) summary["moving_walls"] = moving_wall_summary(scenario, layout, rows, L, e0);
   if (status == "diverged" && !sim.divergence().reason.empty())
     summary["divergence"] = {
         {"reason", sim.divergence().reason}, {"step", sim.steps()}, {"time", sim.time()}, {"particle_ids", sim.divergence().particle_ids}};

@@ -699,6 +699,42 @@ json read_scenario_document(const fs::path& file, const std::vector<std::string>
   return doc;
 }
 
+// "bodies": [{"name", "shape", "motion"}] (docs/scenario.md "Wall bodies"). geometry/ reads the
+// shape; the motion is the core's, as for the container.
+void read_bodies(Scenario& s, JsonReader& top, const fs::path& base) {
+  const json& list = top.raw("bodies");
+  if (list.is_null()) return;
+  const std::string fix =
+      "write \"bodies\": [{\"name\": \"piston\", \"shape\": {\"type\": \"plate\", \"from\": [0.1, 0], \"to\": [0.1, 0.6], "
+      "\"thickness\": 0.05}, \"motion\": {...}}]";
+  if (!list.is_array()) throw InputError(top.path("bodies"), "must be an array of wall bodies", fix);
+  json resolved = json::array();
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    JsonReader r(list[i], top.path("bodies") + "/" + std::to_string(i));
+    if (!list[i].is_object()) throw InputError(r.where(), "must be an object {\"name\", \"shape\", \"motion\"}", fix);
+    Scenario::WallBodySpec b;
+    b.name = r.text("name", "body" + std::to_string(i + 1));
+    check_name(b.name, r.path("name"));
+    if (b.name == "container")
+      throw InputError(r.path("name"), "\"container\" is the container's own name", "give the body another name, e.g. \"piston\"");
+    for (const auto& other : s.bodies)
+      if (other.name == b.name)
+        throw InputError(r.path("name"), "another body is already named \"" + b.name + "\"", "give each body its own name");
+    if (!r.has("shape")) throw InputError(r.path("shape"), "is required but missing", fix);
+    b.shape = geometry::Container::solid_from_json(r.raw("shape"), r.path("shape"));
+    // The polygon itself, for "is this point inside the solid" (solid views answer for the fluid).
+    b.polygon = geometry::Container::polygon(b.shape->vertices());
+    json motion = r.raw("motion");
+    if (!motion.is_null()) b.motion = RigidMotion::from_json(motion, r.path("motion"), base, s.time.end);
+    r.finish();
+    json d = {{"name", b.name}, {"shape", b.shape->describe()}};
+    if (b.motion.moves()) d["motion"] = b.motion.describe();
+    resolved.push_back(d);
+    s.bodies.push_back(std::move(b));
+  }
+  top.set_resolved("bodies", resolved);
+}
+
 Scenario load_scenario(const fs::path& file, const std::vector<std::string>& overrides, const std::string& boundary_override) {
   Scenario s;
   s.file = file;
@@ -917,6 +953,7 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
     resolved_container["motion"] = s.container_motion.describe();
     top.set_resolved("container", resolved_container);
   }
+  read_bodies(s, top, base);
   read_probes(s, top, where, base);
   read_validation(s, top, where, base);
   s.symmetric = top.boolean("symmetric", false);

@@ -135,11 +135,19 @@ Simulation::Simulation(const Scenario& scenario, std::shared_ptr<BoundaryTreatme
       rates_(std::make_unique<Rates>()),
       cell_ordered_(std::make_unique<detail::CellOrdered>()) {
   stages_ = boundary_->stages();
-  moving_ = scenario_.container_motion.moves();
+  moving_ = scenario_.walls_move();
   placed_ = scenario_.container;
-  WallBody container{scenario_.container.get(), scenario_.container_motion.at(-1.0)};
-  container.kinematics.moving = moving_;  // at rest now; tells setup it will move
+  // At rest now; `moving` tells setup which will move.
+  WallBody container{scenario_.container.get(), scenario_.container_motion.at(-1.0), scenario_.container.get(), "container"};
+  container.kinematics.moving = scenario_.container_motion.moves();
   motion_.bodies = {container};
+  for (const auto& b : scenario_.bodies) {
+    WallBody body{b.shape.get(), b.motion.at(-1.0), b.shape.get(), b.name};
+    body.kinematics.moving = b.motion.moves();
+    motion_.bodies.push_back(body);
+    placed_bodies_.push_back(b.shape);
+    placed_polygons_.push_back(b.polygon);
+  }
 }
 
 Simulation::~Simulation() = default;
@@ -177,6 +185,11 @@ void Simulation::place_fluid() {
         const bool inside = scenario_.container->inside(pos);
         // A clipped fill keeps the clearance an aligned lattice has from its wall (dx/2).
         if (block.clip_to_container && (!inside || clearance < 0.5 * dx)) continue;
+        // Wall bodies always clip the fill (a block is not carved round a piston by hand), keeping
+        // the same dx/2 from their surface.
+        bool in_body = false;
+        for (const auto& body : scenario_.bodies) in_body = in_body || body.shape->signed_distance(pos) < 0.5 * dx;
+        if (in_body) continue;
         if (!inside || clearance < 0.25 * dx)
           throw InputError(where,
                            "the fluid block reaches outside the container (particle at (" + std::to_string(pos.x) + ", " +
@@ -483,25 +496,41 @@ void Simulation::evaluate_rates(double time_of_state) {
   if (stages_ & kStageWallTerms) {
     boundary_->add_wall_terms(ctx, fluid_, wall_, rates_->wall);
   }
+  if (!scenario_.bodies.empty()) attribute_wall_forces();
   drive_power_ = moving_ ? drive_power() : 0.0;
   profile_.boundary += omp_get_wtime() - t3;
 }
 
 void Simulation::place_walls(double t) {
-  BodyKinematics& k = motion_.bodies.front().kinematics;
-  if (settling_) {  // the fair start runs with the walls at rest where they stand at t = 0
-    k = scenario_.container_motion.at(-1.0);
-    k.moving = false;
-    placed_ = scenario_.container;
-  } else {
-    k = scenario_.container_motion.at(t);
-    placed_ = geometry::Container::placed(scenario_.container, {k.pivot0, k.displacement, k.cos_angle, k.sin_angle});
+  // The fair start runs with the walls at rest where they stand at t = 0.
+  const auto kinematics = [&](const RigidMotion& motion) {
+    BodyKinematics k = motion.at(settling_ ? -1.0 : t);
+    if (settling_) k.moving = false;
+    return k;
+  };
+  const auto placement = [](const BodyKinematics& k) {
+    return geometry::Placement{k.pivot0, k.displacement, k.cos_angle, k.sin_angle};
+  };
+  BodyKinematics& k0 = motion_.bodies.front().kinematics;
+  k0 = kinematics(scenario_.container_motion);
+  placed_ = k0.moving ? geometry::Container::placed(scenario_.container, placement(k0)) : scenario_.container;
+  motion_.bodies.front().placed = placed_.get();
+  for (std::size_t b = 1; b < motion_.bodies.size(); ++b) {
+    const auto& spec = scenario_.bodies[b - 1];
+    BodyKinematics& k = motion_.bodies[b].kinematics;
+    k = kinematics(spec.motion);
+    placed_bodies_[b - 1] = k.moving ? geometry::Container::placed(spec.shape, placement(k)) : spec.shape;
+    placed_polygons_[b - 1] = k.moving ? geometry::Container::placed(spec.polygon, placement(k)) : spec.polygon;
+    motion_.bodies[b].placed = placed_bodies_[b - 1].get();
   }
   if (carried_.size() != 4 * wall_.size()) return;
   const std::size_t nb = wall_.size();
+  const std::size_t nbodies = motion_.bodies.size();
 #pragma omp parallel for schedule(static)
   for (std::size_t b = 0; b < nb; ++b) {
     const double* c = &carried_[4 * b];
+    const auto body = static_cast<std::size_t>(wall_.body[b]);
+    const BodyKinematics& k = motion_.bodies[body < nbodies ? body : 0].kinematics;
     const geometry::Point2 x = k.moving ? k.to_world({c[0], c[1]}) : geometry::Point2{c[0], c[1]};
     const geometry::Point2 n = k.moving ? k.rotate({c[2], c[3]}) : geometry::Point2{c[2], c[3]};
     const geometry::Point2 v = k.moving ? k.velocity_at(x) : geometry::Point2{};
@@ -515,16 +544,54 @@ void Simulation::place_walls(double t) {
 }
 
 double Simulation::drive_power() const {
-  const BodyKinematics& k = container_kinematics();
   const auto& w = rates_->wall;
   double power = 0.0;
   const std::size_t n = fluid_.size();
+  const bool bodies = load_body_.size() == n && motion_.bodies.size() > 1;
 #pragma omp parallel for reduction(+ : power) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
+    const BodyKinematics& k = motion_.bodies[bodies ? static_cast<std::size_t>(load_body_[i]) : 0].kinematics;
+    if (!k.moving) continue;
     const geometry::Point2 u = k.velocity_at({fluid_.x[i], fluid_.y[i]});
     power += fluid_.mass[i] * (w.ax[i] * u.x + w.ay[i] * u.y);
   }
   return power;
+}
+
+void Simulation::attribute_wall_forces() {
+  const std::size_t n = fluid_.size();
+  load_body_.assign(n, 0);
+  if (motion_.bodies.size() < 2) return;
+  // Every wall treatment's reach is within two kernel supports of its wall.
+  const double reach = 2.0 * scenario_.physics.kernel.support() + scenario_.physics.dx;
+  const auto& w = rates_->wall;
+#pragma omp parallel for schedule(dynamic, 256)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (w.ax[i] == 0.0 && w.ay[i] == 0.0) continue;
+    const geometry::Point2 p{fluid_.x[i], fluid_.y[i]};
+    double nearest = -1.0;
+    for (std::size_t b = 0; b < placed_bodies_.size(); ++b) {
+      const auto& body = *placed_bodies_[b];
+      const geometry::Point2 lo = body.lower_left(), hi = body.upper_right();
+      if (p.x < lo.x - reach || p.x > hi.x + reach || p.y < lo.y - reach || p.y > hi.y + reach) continue;
+      if (nearest < 0.0) nearest = std::abs(placed_->signed_distance(p));
+      const double d = std::abs(body.signed_distance(p));
+      if (d < nearest) {
+        nearest = d;
+        load_body_[i] = static_cast<std::int32_t>(b + 1);
+      }
+    }
+  }
+}
+
+bool Simulation::inside_body(geometry::Point2 p, double& depth) const {
+  for (const auto& polygon : placed_polygons_) {
+    const geometry::Point2 lo = polygon->lower_left(), hi = polygon->upper_right();
+    if (p.x < lo.x || p.x > hi.x || p.y < lo.y || p.y > hi.y || !polygon->inside(p)) continue;
+    depth = polygon->signed_distance(p);
+    return true;
+  }
+  return false;
 }
 
 // The core's criteria for a sound speed c, speed |v|, viscous μ and acceleration |a|: the whole
@@ -737,16 +804,27 @@ void Simulation::test_outside(bool full, OnOutside&& on_outside) {
   // so a particle a wall overtakes is outside as one that ran through it.
   const BodyKinematics& k = container_kinematics();
   const bool own_frame = moving_ && k.moving;
+  // A wall body is tested exactly every time (its bounding box first): it moves against the
+  // container, so a clearance bound from the container alone does not hold for it.
+  const bool bodies = !placed_polygons_.empty();
   for (std::size_t i = 0; i < n; ++i) {
+    double body_depth = 0.0;
+    const bool in_body = bodies && inside_body({fluid_.x[i], fluid_.y[i]}, body_depth);
     const geometry::Point2 p = own_frame ? k.to_body({fluid_.x[i], fluid_.y[i]}) : geometry::Point2{fluid_.x[i], fluid_.y[i]};
-    if (!full && clearance_[i] - std::hypot(p.x - ref_x_[i], p.y - ref_y_[i]) > 0.0) continue;
+    if (!full && !in_body && clearance_[i] - std::hypot(p.x - ref_x_[i], p.y - ref_y_[i]) > 0.0) {
+      outside_[i] = 0;
+      continue;
+    }
     const bool finite = std::isfinite(p.x + p.y);
     const bool in = finite && container.inside(p);
     ref_x_[i] = p.x;
     ref_y_[i] = p.y;
-    outside_[i] = in ? 0 : 1;
+    outside_[i] = in && !in_body ? 0 : 1;
     clearance_[i] = in ? container.signed_distance(p) : 0.0;
-    if (!in) on_outside(i, finite ? std::max(0.0, -container.signed_distance(p)) : 0.0);
+    if (!in)
+      on_outside(i, finite ? std::max(0.0, -container.signed_distance(p)) : 0.0);
+    else if (in_body)
+      on_outside(i, body_depth);
   }
 }
 
@@ -781,11 +859,13 @@ void Simulation::count_outside() {
   penetration_.outside_max = std::max(penetration_.outside_max, now);
 }
 
-void Simulation::container_load(double& fx, double& fy, double& moment) const {
+void Simulation::body_load(std::size_t b, double& fx, double& fy, double& moment) const {
   fx = fy = moment = 0.0;
   const auto& w = rates_->wall;
-  const geometry::Point2 c = container_kinematics().pivot();
+  const geometry::Point2 c = motion_.bodies.at(b).kinematics.pivot();
+  const bool attributed = load_body_.size() == fluid_.size() && motion_.bodies.size() > 1;
   for (std::size_t i = 0; i < fluid_.size(); ++i) {
+    if ((attributed ? static_cast<std::size_t>(load_body_[i]) : 0) != b) continue;
     const double f_x = -fluid_.mass[i] * w.ax[i], f_y = -fluid_.mass[i] * w.ay[i];
     fx += f_x;
     fy += f_y;

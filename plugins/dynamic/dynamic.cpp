@@ -20,6 +20,7 @@ PluginInfo DynamicBoundary::info() {
                        "boundary particles carried with the body; their velocity enters continuity (wall and fluid) and the viscous term "
                        "as v_i - v_b (Crespo et al. 2007; DualSPHysics MoveLinBound/MoveMatBound)",
                        ""};
+  info.moving_walls.bodies = true;  // each body's layers inside its solid, carried with it
   return info;
 }
 
@@ -41,16 +42,21 @@ void DynamicBoundary::setup(const SetupContext& ctx, WallParticles& wall) {
   wall.wants_density_rate = true;
   wall.positions_change = false;
   const double rho0 = ph.eos.rho0;
-  for (int k = 0; k < layers_; ++k) {
-    const double d = (offset_ + k * layer_spacing_) * ph.dx;
-    const auto curve = d > 0 ? ctx.container.offset(d) : nullptr;
-    const auto& layer = curve ? *curve : ctx.container;
-    for (const auto& s : layer.sample_by_arc_length(spacing_ * ph.dx)) {
-      geometry::Point2 pos = s.point;
-      if (staggered_ && (k % 2 == 1)) pos = pos + s.tangent * (0.5 * s.spacing_next);
-      wall.push_back(pos.x, pos.y, 0.0, 0.0, rho0, 0.0, ph.eos.c0, ph.fluid_mass, s.normal.x, s.normal.y, k, -1);
+  // The container's layers behind its wall, each body's inside its solid (the same offsets:
+  // plugin_api.hpp WallBody), each particle tagged with its body so that the core carries it.
+  for_each_wall_body(ctx, [&](std::size_t body, const WallBody& w) {
+    for (int k = 0; k < layers_; ++k) {
+      const double d = (offset_ + k * layer_spacing_) * ph.dx;
+      const auto curve = d > 0 ? w.shape->offset(d) : nullptr;
+      const auto& layer = curve ? *curve : *w.shape;
+      for (const auto& s : layer.sample_by_arc_length(spacing_ * ph.dx)) {
+        geometry::Point2 pos = s.point;
+        if (staggered_ && (k % 2 == 1)) pos = pos + s.tangent * (0.5 * s.spacing_next);
+        wall.push_back(pos.x, pos.y, 0.0, 0.0, rho0, 0.0, ph.eos.c0, ph.fluid_mass, s.normal.x, s.normal.y, k, -1,
+                       static_cast<std::int32_t>(body));
+      }
     }
-  }
+  });
 }
 
 void DynamicBoundary::advance_wall_particles(const StepContext& ctx, WallParticles& wall) {

@@ -158,6 +158,21 @@ struct Scenario {
   std::string name, description;
   geometry::ContainerPtr container;  // in its own frame: where it stands at t = 0
   RigidMotion container_motion;      // container.motion (docs/motion.md); none: a fixed tank
+  // Wall bodies inside the container ("bodies", docs/scenario.md "Wall bodies"): a piston plate, a
+  // gate, a flap, fixed or moving; each a solid (geometry::Container::solid) in its own frame.
+  struct WallBodySpec {
+    std::string name;
+    geometry::ContainerPtr shape;    // solid view: the fluid outside
+    geometry::ContainerPtr polygon;  // the same curve, its inside the solid (penetration tests)
+    RigidMotion motion;
+  };
+  std::vector<WallBodySpec> bodies;
+  bool walls_move() const {
+    if (container_motion.moves()) return true;
+    for (const auto& b : bodies)
+      if (b.motion.moves()) return true;
+    return false;
+  }
   std::vector<FluidBlock> fluid;
   bool hydrostatic_initial_density = true;
   Physics physics;

@@ -105,9 +105,16 @@ class Simulation {
   // The load of the fluid on the container at the last evaluation: force −Σ m_i a_wall,i (N per m)
   // and its moment about the container's pivot (N m per m), each wall force taken at the fluid
   // particle it acts on (docs/metrics.md "Wall loads").
-  void container_load(double& fx, double& fy, double& moment) const;
+  void container_load(double& fx, double& fy, double& moment) const { body_load(0, fx, fy, moment); }
+  // The same for wall body b (0: the container; b ≥ 1: Scenario::bodies[b − 1]), its moment about
+  // the body's pivot. Each fluid particle's wall force is the load of the body nearest to it (at
+  // its last evaluation): where two bodies are within one particle's reach its whole wall force
+  // goes to the nearer (docs/metrics.md "Wall loads").
+  void body_load(std::size_t b, double& fx, double& fy, double& moment) const;
   // The container's kinematics at the last evaluation (at rest for a fixed tank).
   const BodyKinematics& container_kinematics() const { return motion_.bodies.front().kinematics; }
+  // Every wall body at the last placement (bodies[0] the container).
+  const WallMotion& wall_motion() const { return motion_; }
   bool walls_move() const { return moving_; }
   // The fluid seen from the container's frame: positions in its own coordinates, velocities
   // relative to the wall's rigid motion at each particle, turned into its axes (everything else
@@ -148,7 +155,11 @@ class Simulation {
   // Moves the walls to time t (moving scenarios only): the container's placed view, the motion the
   // plugin reads, and the wall particles the core carries (plugin_api.hpp "Moving walls").
   void place_walls(double t);
-  double drive_power() const;                                    // Σ_i m_i a_wall,i · v_wall(x_i) at the last evaluation
+  double drive_power() const;  // Σ_i m_i a_wall,i · v_wall(x_i) at the last evaluation, v_wall of i's body
+  // The body each fluid particle's wall force is booked to (load_body_), after an evaluation.
+  void attribute_wall_forces();
+  // Whether the point (world) lies inside a wall body's solid at the last placement; its depth.
+  bool inside_body(geometry::Point2 p, double& depth) const;
   double choose_time_step(double* criteria_dt = nullptr) const;  // criteria_dt: before the end-time clip
   double core_time_step(double c, double speed, double mu, double accel) const;
   // Half the kernel support: a particle's candidates are 5×5 cells (25 h²) instead of 3×3 of the
@@ -196,9 +207,13 @@ class Simulation {
   PenetrationCount penetration_;
   Profile profile_;
   Divergence divergence_;
-  bool moving_ = false;            // the scenario moves the container
+  bool moving_ = false;            // the scenario moves a wall (the container or a body)
   WallMotion motion_;              // the bodies' kinematics at the last placement
   geometry::ContainerPtr placed_;  // the container at the last placement
+  // Wall bodies besides the container: each one's solid and polygon placed at the last placement
+  // (index b − 1 for body b), and the body each fluid particle's wall force is booked to.
+  std::vector<geometry::ContainerPtr> placed_bodies_, placed_polygons_;
+  std::vector<std::int32_t> load_body_;
   std::vector<double> carried_;    // x, y, nx, ny of each carried wall particle at setup (body frame)
   double drive_power_ = 0.0;       // at the last evaluation
   double dt_first_ = 0.0;          // the first step's dt (of the settle, else of the run): the floor's reference

@@ -74,7 +74,8 @@
 //    ctx.container placed there), PluginInfo::moving_walls, WallParticles::body (the core carries
 //    non-regenerated wall particles with their body); WallParticles::pressure (the pressure the
 //    pair terms take for a wall particle: its own, or the fluid partner's); add_wall_terms gets
-//    the wall particles writable (display fields).
+//    the wall particles writable (display fields); wall bodies besides the container
+//    (WallMotion::bodies[1...], MovingWallSupport::bodies, for_each_wall_body).
 #define WALLBENCH_PLUGIN_API_VERSION 4u
 
 namespace wallbench {
@@ -97,13 +98,25 @@ struct MovingWallSupport {
   bool supported = false;  // false by default: a plugin must state its moving-wall form
   std::string form;        // the moving-wall form it implements, with its source (docs, `plugins`)
   std::string limitation;  // why not, or what it does not cover
+  // Wall bodies besides the container (the scenario's "bodies": a piston, a gate, a flap, fixed or
+  // moving). A plugin that sets this treats every WallMotion::bodies entry as a wall; a scenario
+  // with bodies under one that does not is refused before setup, with bodies_limitation printed.
+  bool bodies = false;
+  std::string bodies_limitation;
 };
 
-// The wall bodies at one time (API 4): bodies[0] is the container. shape is the body's geometry
-// in its own frame (as the scenario wrote it, its pose at t = 0); kinematics maps it to now.
+// The wall bodies at one time (API 4): bodies[0] is the container, bodies[1...] the scenario's
+// wall bodies in its order. shape is the body's geometry in its own frame (as the scenario wrote
+// it, its pose at t = 0); kinematics maps it to now and placed is that placement (nothing
+// rebuilt). A body (index ≥ 1) is a solid: its shape is a Container::solid view, the fluid on the
+// outside, normals into the fluid, offset(d > 0) into the solid — so the code that places wall
+// particles behind a container's wall places them inside a body unchanged.
 struct WallBody {
   const geometry::Container* shape = nullptr;
   BodyKinematics kinematics;
+  const geometry::Container* placed = nullptr;  // where it stands at the stage's time (null: at shape)
+  std::string name;                             // "container" or the scenario's body name
+  const geometry::Container& where() const { return placed ? *placed : *shape; }
 };
 struct WallMotion {
   std::vector<WallBody> bodies;
@@ -130,6 +143,20 @@ inline const BodyKinematics& container_kinematics(const WallMotion* m) {
   return m && !m->bodies.empty() ? m->bodies.front().kinematics : at_rest;
 }
 }  // namespace detail
+
+// Calls f(index, body) for every wall body of a stage's context: the container first, then the
+// scenario's bodies. A context built by hand without motion has the container alone, at rest.
+template <class Context, class F>
+void for_each_wall_body(const Context& ctx, F&& f) {
+  if (ctx.motion && !ctx.motion->bodies.empty()) {
+    for (std::size_t b = 0; b < ctx.motion->bodies.size(); ++b) f(b, ctx.motion->bodies[b]);
+    return;
+  }
+  WallBody container;
+  container.shape = container.placed = &ctx.container;
+  container.name = "container";
+  f(std::size_t{0}, static_cast<const WallBody&>(container));
+}
 
 // Everything a plugin may read at set-up.
 struct SetupContext {

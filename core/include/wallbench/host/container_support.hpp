@@ -24,5 +24,9 @@ void check_container_support(const LoadedPlugin& plugin, const geometry::Contain
 // that moves one, naming the plugins that do.
 void check_moving_wall_support(const LoadedPlugin& plugin, const std::string& where,
                                const std::vector<std::shared_ptr<LoadedPlugin>>& candidates);
+// A scenario with wall bodies besides the container under a plugin that does not declare
+// MovingWallSupport::bodies: refused the same way, naming the plugins that do.
+void check_wall_body_support(const LoadedPlugin& plugin, const std::string& where,
+                             const std::vector<std::shared_ptr<LoadedPlugin>>& candidates);
 
 }  // namespace wallbench

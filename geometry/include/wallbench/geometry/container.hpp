@@ -74,6 +74,17 @@ class Container {
   // and mapped back, so nothing is rebuilt (no CGAL structure per time level). Its catenary_shape()
   // is the own frame's (a plugin that fits the analytic curve works in the own frame).
   static std::shared_ptr<const Container> placed(std::shared_ptr<const Container> own, const Placement& placement);
+  // A solid wall body (a piston plate, a gate, a flap) as a wall: the fluid lies OUTSIDE `polygon`'s
+  // closed curve. Every query keeps the conventions above read from the fluid's side: inside() is
+  // the fluid side, signed_distance() > 0 there, normals point out of the solid into the fluid, the
+  // curve is walked clockwise round the solid, and offset(d > 0) moves behind the wall, into the
+  // solid (refused once a thin body's faces meet). Corners are measured through the fluid (a box
+  // body's corners are 270°, re-entrant); area() is the solid's.
+  static std::shared_ptr<const Container> solid(std::shared_ptr<const Container> polygon);
+  // Reads a wall body's "shape" (docs/scenario.md "Wall bodies"): a "box" or "polygon" as for a
+  // container, or a "plate" {"from": [x, y], "to": [x, y], "thickness": t} (the rectangle about the
+  // segment); returned as a solid view. Throws InputError naming where + "/key".
+  static std::shared_ptr<const Container> solid_from_json(const nlohmann::json& spec, const std::string& where);
 
   virtual ~Container() = default;
 
