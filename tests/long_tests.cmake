@@ -21,7 +21,7 @@ set(_wallbench_long_tests
   "^Plugins/Determinism\\."
   "^MdbcInclinedWalls\\."
   "^Plugins/Conformance\\.StandingWave/"
-  "^Plugins/Conformance\\.(TranslatingTank|AcceleratingTank|OscillatingTank|RotatingTank)/")
+  "^Plugins/Conformance\\.(TranslatingTank|AcceleratingTank|OscillatingTank|RotatingTank|PistonStroke)/")
 foreach(_suite IN ITEMS cli conformance unit)
   foreach(_test IN LISTS wallbench_${_suite}_tests_TESTS)
     foreach(_pattern IN LISTS _wallbench_long_tests)

@@ -213,6 +213,49 @@ class Sinusoid final : public ScaledLaw {
   Ramp ramp_;
 };
 
+// A measured lifting law written as a polynomial of the laws' clock (a gate's opening, fitted to
+// experiment): x(τ) = Σ_k cx_k τ^k, y(τ) = Σ_k cy_k τ^k (k = 1, 2, ...; the displacement is 0 at
+// τ = 0), its derivatives term by term, for τ ≤ `until`; after it the body goes on at the
+// velocity it has there (the value and slope continue, the acceleration drops to 0), so a fit
+// valid while the gate is in the water does not reverse the gate once it is out.
+class Polynomial final : public MotionLaw {
+ public:
+  Polynomial(std::vector<double> cx, std::vector<double> cy, double until, json description)
+      : cx_(std::move(cx)), cy_(std::move(cy)), until_(until), description_(std::move(description)) {}
+
+  MotionTerm at(double t) const override {
+    if (t < 0.0) return at_rest_from(at(0.0));
+    const double tau = std::min(t, until_);
+    const Shape x = eval(cx_, tau), y = eval(cy_, tau);
+    MotionTerm m;
+    m.x = x.f, m.vx = x.df, m.ax = x.d2f;
+    m.y = y.f, m.vy = y.df, m.ay = y.d2f;
+    if (t > until_) {
+      m.x += m.vx * (t - until_), m.y += m.vy * (t - until_);
+      m.ax = m.ay = 0.0;
+    }
+    return m;
+  }
+  json describe() const override { return description_; }
+
+ private:
+  static Shape eval(const std::vector<double>& c, double tau) {  // Horner's rule for f, f', f''
+    Shape s;
+    for (std::size_t k = c.size(); k-- > 0;) {
+      s.d2f = s.d2f * tau + 2.0 * s.df;
+      s.df = s.df * tau + s.f;
+      s.f = s.f * tau + c[k];
+    }
+    s.d2f = s.d2f * tau + 2.0 * s.df;  // the τ⁰ term is 0: one more step of Horner's rule
+    s.df = s.df * tau + s.f;
+    s.f = s.f * tau;
+    return s;
+  }
+  std::vector<double> cx_, cy_;
+  double until_;
+  json description_;
+};
+
 // ---- the table's natural cubic spline ----
 
 // The natural cubic spline through (t_i, y_i): the C² piecewise cubic with S'' = 0 at both ends.
@@ -460,6 +503,27 @@ LawPointer make_sinusoidal_rotation(JsonReader& r, const LawContext&) {
   return finished<Sinusoid>(r, 0.0, 0.0, amp * kRadPerDeg, period, phase, ramp);
 }
 
+LawPointer make_polynomial(JsonReader& r, const LawContext&) {
+  const std::string fix = "give the coefficients of τ, τ², τ³, ... as [c1, c2, c3] in m/s^k (at most 8)";
+  const auto coefficients = [&](const char* key) {
+    std::vector<double> c;
+    const json& v = r.raw(key);
+    if (v.is_null()) return c;
+    if (!v.is_array() || v.empty() || v.size() > 8) throw InputError(r.path(key), "must be an array of 1 to 8 numbers", fix);
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      if (!v[k].is_number() || !(std::abs(v[k].get<double>()) <= 1e6))
+        throw InputError(r.path(key) + "/" + std::to_string(k), "must be a number within ±10^6, got " + v[k].dump(), fix);
+      c.push_back(v[k].get<double>());
+    }
+    r.set_resolved(key, c);
+    return c;
+  };
+  std::vector<double> cx = coefficients("x"), cy = coefficients("y");
+  if (cx.empty() && cy.empty()) throw InputError(r.where(), "a polynomial law needs \"x\" or \"y\" coefficients", fix);
+  const double until = required_duration(r, "until", "give the time in s (laws' clock) up to which the polynomial holds");
+  return finished<Polynomial>(r, std::move(cx), std::move(cy), until);
+}
+
 LawPointer make_table(JsonReader& r, const LawContext& c) {
   if (r.has("ramp"))
     throw InputError(r.path("ramp"), "a table takes no ramp: its rows are the motion",
@@ -487,6 +551,7 @@ const std::map<std::string, Factory>& factories() {
       {"sinusoidal_translation", make_sinusoidal_translation},
       {"sinusoidal_rotation", make_sinusoidal_rotation},
       {"table", make_table},
+      {"polynomial", make_polynomial},
   };
   return table;
 }

@@ -5,6 +5,7 @@
 
 #include "wallbench/forced_response.hpp"
 #include "wallbench/surface_probe.hpp"
+#include "wallbench/wave_record.hpp"
 #include "wallbench/wave_theory.hpp"
 
 namespace wallbench {
@@ -117,6 +118,61 @@ json forced_sloshing_figures(const Scenario& s, const ExtraColumns& layout, cons
           {"natural_period_rel_error", finite_or_null(fit.ok ? (fit.period - natural) / natural : NAN)},
           {"fit_rms_rel", finite_or_null(fit.rms_rel)}};
 }
+// The paddle's waves at the probes against linear wavemaker theory (docs/metrics.md "Wavemaker").
+json wavemaker_figures(const Scenario& s, const ExtraColumns& layout, const std::vector<SeriesRow>& rows) {
+  const auto& w = s.wavemaker;
+  const double g = s.physics.gravity_magnitude();
+  const double omega = 2.0 * M_PI / w.period;
+  const double k_theory = wave_theory::wavenumber(omega, w.depth, g);
+  const double kh = k_theory * w.depth;
+  const double ratio = w.type == "flap" ? wave_theory::flap_height_to_stroke(kh) : wave_theory::piston_height_to_stroke(kh);
+  const double H_theory = ratio * w.stroke;
+  json probes = json::array();
+  std::vector<double> xs, phases;
+  for (const auto& name : w.probes) {
+    std::size_t k = 0;
+    while (k < s.surface_probes.size() && s.surface_probes[k].name != name) ++k;
+    std::vector<double> t, eta;
+    for (const auto& r : rows)
+      if (layout.surface + k < r.extra.size()) {
+        t.push_back(r.t);
+        eta.push_back(r.extra[layout.surface + k]);
+      }
+    const auto fit = wave_record::fit_wave(t, eta, omega, w.from, w.to);
+    json p = {{"probe", name},
+              {"x", s.surface_probes[k].x},
+              {"H", finite_or_null(fit.ok ? fit.height : NAN)},
+              {"H_rel_error", finite_or_null(fit.ok ? (fit.height - H_theory) / H_theory : NAN)},
+              {"H_crest_trough", finite_or_null(fit.ok ? fit.crest_to_trough_height : NAN)},
+              {"fit_rms_rel", finite_or_null(fit.ok ? fit.rms_rel : NAN)}};
+    if (!fit.ok) p["refused"] = fit.reason;
+    if (fit.ok) {
+      xs.push_back(s.surface_probes[k].x);
+      phases.push_back(fit.phase);
+    }
+    probes.push_back(p);
+  }
+  json out = {{"type", w.type},
+              {"kh", kh},
+              {"H_over_S_theory", ratio},
+              {"H_theory", H_theory},
+              {"wavelength_theory", 2.0 * M_PI / k_theory},
+              {"window", {w.from, w.to}},
+              {"probes", probes}};
+  // The table's figure is the first probe's (nearest the paddle beyond its evanescent modes); a
+  // second one gives the height kept over the distance between them (the scheme's damping of a
+  // progressive wave) and the wavenumber from their phase lag.
+  out["H_rel_error"] = probes.front().at("H_rel_error");
+  if (probes.size() == 2 && probes[0].at("H").is_number() && probes[1].at("H").is_number())
+    out["H_second_over_first"] = probes[1].at("H").get<double>() / probes[0].at("H").get<double>();
+  if (xs.size() == 2) {
+    const auto kw = wave_record::wavenumber_from_phases(xs[0], phases[0], xs[1], phases[1], k_theory);
+    out["k"] = finite_or_null(kw.ok ? kw.k : NAN);
+    out["wavelength"] = finite_or_null(kw.ok ? kw.wavelength : NAN);
+    out["wavelength_rel_error"] = finite_or_null(kw.ok ? (kw.wavelength * k_theory / (2.0 * M_PI) - 1.0) : NAN);
+  }
+  return out;
+}
 }  // namespace
 
 ExtraColumns::ExtraColumns(const Scenario& s) {
@@ -181,7 +237,17 @@ json moving_wall_summary(const Scenario& s, const ExtraColumns& layout, const st
     for (const auto& r : rows)
       for (std::size_t k = 0; k < 3 && layout.bodies + 6 * b + k < r.extra.size(); ++k)
         loads[k] = std::max(loads[k], std::abs(r.extra[layout.bodies + 6 * b + k]));
-    bodies[s.bodies[b].name] = {{"fx_abs_max", loads[0]}, {"fy_abs_max", loads[1]}, {"moment_abs_max", loads[2]}};
+    // The load at release (the first row): after the fair start, the water at rest against the body.
+    const auto at_release = [&](std::size_t k) {
+      return !rows.empty() && layout.bodies + 6 * b + k < rows.front().extra.size()
+                 ? finite_or_null(rows.front().extra[layout.bodies + 6 * b + k])
+                 : json(nullptr);
+    };
+    bodies[s.bodies[b].name] = {{"fx_abs_max", loads[0]},
+                                {"fy_abs_max", loads[1]},
+                                {"moment_abs_max", loads[2]},
+                                {"fx_at_release", at_release(0)},
+                                {"fy_at_release", at_release(1)}};
   }
   double fx = 0.0, fy = 0.0, moment = 0.0, speed = 0.0, speed_final = NAN;
   for (const auto& r : rows) {
@@ -192,21 +258,25 @@ json moving_wall_summary(const Scenario& s, const ExtraColumns& layout, const st
     speed = std::max(speed, r.extra[layout.container + 7]);
     speed_final = r.extra[layout.container + 7];
   }
-  return {{"drive_work", L.drive_work},
-          {"drive_work_rel", finite_or_null(L.drive_work / e0)},
-          {"wall_work_own_frame_rel", finite_or_null((L.wall_work_force - L.drive_work) / e0)},
-          {"container_fx_abs_max", fx},
-          {"container_fy_abs_max", fy},
-          {"container_moment_abs_max", moment},
-          {"relative_speed_max", speed},
-          {"relative_speed_final", finite_or_null(speed_final)},
-          {"bodies", bodies}};
+  json out = {{"drive_work", L.drive_work},
+              {"drive_work_rel", finite_or_null(L.drive_work / e0)},
+              {"wall_work_own_frame_rel", finite_or_null((L.wall_work_force - L.drive_work) / e0)}};
+  if (layout.container != ExtraColumns::npos) {  // the container's group: only a moving container has it
+    out["container_fx_abs_max"] = fx;
+    out["container_fy_abs_max"] = fy;
+    out["container_moment_abs_max"] = moment;
+    out["relative_speed_max"] = speed;
+    out["relative_speed_final"] = finite_or_null(speed_final);
+  }
+  if (!bodies.empty()) out["bodies"] = bodies;
+  return out;
 }
 
 void moving_wall_validation(const Scenario& s, const ExtraColumns& layout, const std::vector<SeriesRow>& rows, std::size_t particles,
                             json& v) {
   if (s.accelerating_tank.enabled) v["accelerating_tank"] = accelerating_tank_figures(s, layout, rows);
   if (s.forced_sloshing.enabled) v["forced_sloshing"] = forced_sloshing_figures(s, layout, rows, particles);
+  if (s.wavemaker.enabled) v["wavemaker"] = wavemaker_figures(s, layout, rows);
 }
 
 }  // namespace wallbench

@@ -29,7 +29,8 @@ struct ExtraColumns {
 void sample_extra_columns(const Simulation& sim, const FluidParticles& tank, const ExtraColumns& layout, SeriesRow& row);
 
 // summary.json "moving_walls": the drive's work, the container's and each wall body's largest loads.
-nlohmann::json moving_wall_summary(const Scenario& s, const ExtraColumns& layout, const std::vector<SeriesRow>& rows, const EnergyLedger& ledger, double e0);
+nlohmann::json moving_wall_summary(const Scenario& s, const ExtraColumns& layout, const std::vector<SeriesRow>& rows,
+                                   const EnergyLedger& ledger, double e0);
 
 // The validation sections these scenarios add, into `v`.
 void moving_wall_validation(const Scenario& s, const ExtraColumns& layout, const std::vector<SeriesRow>& rows, std::size_t fluid_particles,

@@ -124,20 +124,21 @@ nlohmann::json LoadedPlugin::describe() const {
   for (const auto& p : info_.parameters)
     params.push_back({{"name", p.name}, {"default", p.default_value}, {"unit", p.unit}, {"description", p.description}});
   const ContainerSupport& c = info_.containers;
-  return {
-      {"name", info_.name},
-      {"version", info_.version},
-      {"api_version", api_version_},
-      {"summary", info_.summary},
-      {"reference", info_.reference},
-      {"path", path_.string()},
-      {"parameters", params},
-      {"containers",
-       {{"min_corner_angle_deg", c.min_corner_angle_deg}, {"reentrant_corners", c.reentrant_corners}, {"limitation", c.limitation}}},
-      {"moving_walls",
-       {{"supported", info_.moving_walls.supported}, {"form", info_.moving_walls.form}, {"limitation", info_.moving_walls.limitation},
-         {"bodies", info_.moving_walls.bodies},
-         {"bodies_limitation", info_.moving_walls.bodies_limitation}}}};
+  return {{"name", info_.name},
+          {"version", info_.version},
+          {"api_version", api_version_},
+          {"summary", info_.summary},
+          {"reference", info_.reference},
+          {"path", path_.string()},
+          {"parameters", params},
+          {"containers",
+           {{"min_corner_angle_deg", c.min_corner_angle_deg}, {"reentrant_corners", c.reentrant_corners}, {"limitation", c.limitation}}},
+          {"moving_walls",
+           {{"supported", info_.moving_walls.supported},
+            {"form", info_.moving_walls.form},
+            {"limitation", info_.moving_walls.limitation},
+            {"bodies", info_.moving_walls.bodies},
+            {"bodies_limitation", info_.moving_walls.bodies_limitation}}}};
 }
 
 std::shared_ptr<LoadedPlugin> PluginHost::load(const fs::path& library) {

@@ -318,12 +318,48 @@ void read_moving_wall_validation(Scenario& s, JsonReader& v, json& out, double x
   }
 }
 
+void read_wavemaker_validation(Scenario& s, JsonReader& v, json& out) {
+  if (!v.has("wavemaker")) return;
+  JsonReader f(v.raw("wavemaker"), v.path("wavemaker"));
+  auto& w = s.wavemaker;
+  w.enabled = true;
+  w.type = f.choice("type", "piston", {"piston", "flap"});
+  const std::string sfix = "give the paddle's stroke S in m: the full excursion (twice the amplitude) at the still-water level";
+  if (!f.has("stroke")) throw InputError(f.path("stroke"), "is required but missing", sfix);
+  w.stroke = positive_at_most(f, "stroke", 1.0, kMaxLength, "m", sfix);
+  const std::string pfix = "give the paddle's period T in s";
+  if (!f.has("period")) throw InputError(f.path("period"), "is required but missing", pfix);
+  w.period = positive_at_most(f, "period", 1.0, kMaxTime, "s", pfix);
+  const std::string dfix = "give the still-water depth h in m";
+  if (!f.has("depth")) throw InputError(f.path("depth"), "is required but missing", dfix);
+  w.depth = positive_at_most(f, "depth", 1.0, kMaxLength, "m", dfix);
+  const json& probes = f.raw("probes");
+  const std::string prfix = "name one or two validation.surface_probes in front of the paddle, e.g. [\"near\", \"far\"]";
+  if (!probes.is_array() || probes.empty() || probes.size() > 2)
+    throw InputError(f.path("probes"), "must name one or two surface probes", prfix);
+  for (std::size_t i = 0; i < probes.size(); ++i) {
+    const std::string name = probes[i].is_string() ? probes[i].get<std::string>() : "";
+    const bool known = std::any_of(s.surface_probes.begin(), s.surface_probes.end(), [&](const SurfaceProbe& p) { return p.name == name; });
+    if (!known) throw InputError(f.path("probes") + "/" + std::to_string(i), "names no surface probe (" + probes[i].dump() + ")", prfix);
+    w.probes.push_back(name);
+  }
+  f.set_resolved("probes", w.probes);
+  const auto window = f.numbers("window", 2, {0.0, s.time.end});
+  w.from = window[0];
+  w.to = window[1];
+  if (!(w.from >= 0.0 && w.to >= w.from + 2.0 * w.period))
+    throw InputError(f.path("window"), "must hold at least two periods after release, got [" + num(w.from) + ", " + num(w.to) + "] s",
+                     "give [from, to] in s: from after the ramp, when the wave has reached the probes; to before the reflections return");
+  f.finish();
+  out["wavemaker"] = f.resolved();
+}
+
 void read_validation(Scenario& s, JsonReader& top, const std::string& where, const fs::path& base) {
   JsonReader v(top.raw("validation"), where + "/validation");
   // Sections are looked up with has(), which does not make a key known: an unknown one would be
   // refused with an empty list of the known.
-  for (const char* section :
-       {"surge_front", "residual_height", "hydrostatic", "standing_wave", "surface_probes", "accelerating_tank", "forced_sloshing"})
+  for (const char* section : {"surge_front", "residual_height", "hydrostatic", "standing_wave", "surface_probes", "accelerating_tank",
+                              "forced_sloshing", "wavemaker"})
     v.raw(section);
   json out = json::object();
   // Fronts and heights are measured from a point of the tank.
@@ -388,6 +424,7 @@ void read_validation(Scenario& s, JsonReader& top, const std::string& where, con
     out["standing_wave"] = f.resolved();
   }
   read_moving_wall_validation(s, v, out, x_lo, x_hi);
+  read_wavemaker_validation(s, v, out);
   v.finish();
   top.set_resolved("validation", out);
 }

@@ -508,9 +508,7 @@ void Simulation::place_walls(double t) {
     if (settling_) k.moving = false;
     return k;
   };
-  const auto placement = [](const BodyKinematics& k) {
-    return geometry::Placement{k.pivot0, k.displacement, k.cos_angle, k.sin_angle};
-  };
+  const auto placement = [](const BodyKinematics& k) { return geometry::Placement{k.pivot0, k.displacement, k.cos_angle, k.sin_angle}; };
   BodyKinematics& k0 = motion_.bodies.front().kinematics;
   k0 = kinematics(scenario_.container_motion);
   placed_ = k0.moving ? geometry::Container::placed(scenario_.container, placement(k0)) : scenario_.container;
@@ -547,40 +545,83 @@ double Simulation::drive_power() const {
   const auto& w = rates_->wall;
   double power = 0.0;
   const std::size_t n = fluid_.size();
-  const bool bodies = load_body_.size() == n && motion_.bodies.size() > 1;
+  const bool shared = load_share_.size() == n && motion_.bodies.size() > 1;
 #pragma omp parallel for reduction(+ : power) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    const BodyKinematics& k = motion_.bodies[bodies ? static_cast<std::size_t>(load_body_[i]) : 0].kinematics;
-    if (!k.moving) continue;
-    const geometry::Point2 u = k.velocity_at({fluid_.x[i], fluid_.y[i]});
-    power += fluid_.mass[i] * (w.ax[i] * u.x + w.ay[i] * u.y);
+    const geometry::Point2 x{fluid_.x[i], fluid_.y[i]};
+    if (!shared) {
+      const BodyKinematics& k = motion_.bodies.front().kinematics;
+      if (!k.moving) continue;
+      const geometry::Point2 u = k.velocity_at(x);
+      power += fluid_.mass[i] * (w.ax[i] * u.x + w.ay[i] * u.y);
+      continue;
+    }
+    const LoadShare& s = load_share_[i];
+    const BodyKinematics& ka = motion_.bodies[static_cast<std::size_t>(s.a)].kinematics;
+    if (ka.moving) {
+      const geometry::Point2 u = ka.velocity_at(x);
+      power += fluid_.mass[i] * (s.ax * u.x + s.ay * u.y);
+    }
+    if (s.b >= 0 && motion_.bodies[static_cast<std::size_t>(s.b)].kinematics.moving) {
+      const geometry::Point2 u = motion_.bodies[static_cast<std::size_t>(s.b)].kinematics.velocity_at(x);
+      power += fluid_.mass[i] * ((w.ax[i] - s.ax) * u.x + (w.ay[i] - s.ay) * u.y);
+    }
   }
   return power;
 }
 
+// Each particle's wall force goes to the walls within its reach (a support and dx from their
+// surface): all of it to the one wall there is (the container when none), or, at a junction of two
+// walls whose normals differ by more than 30°, split along their normals (F = α n_a + β n_b: a
+// force each wall exerts along its own normal is booked exactly, docs/core.md "Wall bodies"). With
+// more than two walls in reach the nearest two share it.
 void Simulation::attribute_wall_forces() {
   const std::size_t n = fluid_.size();
-  load_body_.assign(n, 0);
+  load_share_.assign(n, LoadShare{});
   if (motion_.bodies.size() < 2) return;
-  // Every wall treatment's reach is within two kernel supports of its wall.
-  const double reach = 2.0 * scenario_.physics.kernel.support() + scenario_.physics.dx;
+  const double reach = scenario_.physics.kernel.support() + scenario_.physics.dx;
   const auto& w = rates_->wall;
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t i = 0; i < n; ++i) {
+    LoadShare& share = load_share_[i];
+    share.ax = w.ax[i];
+    share.ay = w.ay[i];
     if (w.ax[i] == 0.0 && w.ay[i] == 0.0) continue;
     const geometry::Point2 p{fluid_.x[i], fluid_.y[i]};
-    double nearest = -1.0;
+    struct Near {
+      std::int32_t body;
+      double distance;
+      geometry::Point2 normal;
+    };
+    Near first{-1, INFINITY, {}}, second{-1, INFINITY, {}};
+    const auto consider = [&](std::int32_t body, const geometry::WallPoint& q) {
+      const Near c{body, std::abs(q.distance), q.normal};
+      if (c.distance < first.distance) {
+        second = first;
+        first = c;
+      } else if (c.distance < second.distance) {
+        second = c;
+      }
+    };
+    bool near_body = false;
     for (std::size_t b = 0; b < placed_bodies_.size(); ++b) {
       const auto& body = *placed_bodies_[b];
       const geometry::Point2 lo = body.lower_left(), hi = body.upper_right();
       if (p.x < lo.x - reach || p.x > hi.x + reach || p.y < lo.y - reach || p.y > hi.y + reach) continue;
-      if (nearest < 0.0) nearest = std::abs(placed_->signed_distance(p));
-      const double d = std::abs(body.signed_distance(p));
-      if (d < nearest) {
-        nearest = d;
-        load_body_[i] = static_cast<std::int32_t>(b + 1);
-      }
+      consider(static_cast<std::int32_t>(b + 1), body.closest(p));
+      near_body = true;
     }
+    if (!near_body) continue;  // the container's alone
+    consider(0, placed_->closest(p));
+    share.a = first.body;
+    if (!(second.distance < reach)) continue;
+    const geometry::Point2 na = first.normal, nb = second.normal;
+    const double det = na.x * nb.y - na.y * nb.x;
+    if (std::abs(det) < 0.5) continue;  // near-parallel walls (a gap): the nearer takes it
+    const double alpha = (w.ax[i] * nb.y - w.ay[i] * nb.x) / det;
+    share.b = second.body;
+    share.ax = alpha * na.x;
+    share.ay = alpha * na.y;
   }
 }
 
@@ -863,10 +904,20 @@ void Simulation::body_load(std::size_t b, double& fx, double& fy, double& moment
   fx = fy = moment = 0.0;
   const auto& w = rates_->wall;
   const geometry::Point2 c = motion_.bodies.at(b).kinematics.pivot();
-  const bool attributed = load_body_.size() == fluid_.size() && motion_.bodies.size() > 1;
+  const bool shared = load_share_.size() == fluid_.size() && motion_.bodies.size() > 1;
+  const auto body = static_cast<std::int32_t>(b);
   for (std::size_t i = 0; i < fluid_.size(); ++i) {
-    if ((attributed ? static_cast<std::size_t>(load_body_[i]) : 0) != b) continue;
-    const double f_x = -fluid_.mass[i] * w.ax[i], f_y = -fluid_.mass[i] * w.ay[i];
+    double ax = 0.0, ay = 0.0;  // the part of i's wall acceleration booked to b
+    if (!shared) {
+      if (b != 0) continue;
+      ax = w.ax[i], ay = w.ay[i];
+    } else {
+      const LoadShare& s = load_share_[i];
+      if (s.a == body) ax += s.ax, ay += s.ay;
+      if (s.b == body) ax += w.ax[i] - s.ax, ay += w.ay[i] - s.ay;
+      if (ax == 0.0 && ay == 0.0) continue;
+    }
+    const double f_x = -fluid_.mass[i] * ax, f_y = -fluid_.mass[i] * ay;
     fx += f_x;
     fy += f_y;
     moment += (fluid_.x[i] - c.x) * f_y - (fluid_.y[i] - c.y) * f_x;

@@ -154,7 +154,7 @@ void register_check_plugin_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--checks", o->checks,
                   "comma-separated checks (default all): info, hydrostatic, impact_single, impact_blob, "
                   "impact_corner, energy_ledger, standing_wave, resume, translating_tank, accelerating_tank, "
-                  "oscillating_tank, rotating_tank")
+                  "oscillating_tank, rotating_tank, piston_stroke")
       ->delimiter(',');
   cmd->add_option("--bounds", o->bounds,
                   "a bounds file (format of the installed conformance/bounds.json) whose entries "

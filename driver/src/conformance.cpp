@@ -141,8 +141,8 @@ json impact_case(const std::string& check) {
 
 const std::vector<std::string>& check_names() {
   static const std::vector<std::string> names = {
-      "info",          "hydrostatic", "impact_single",    "impact_blob",       "impact_corner",    "energy_ledger",
-      "standing_wave", "resume",      "translating_tank", "accelerating_tank", "oscillating_tank", "rotating_tank"};
+      "info",   "hydrostatic",      "impact_single",     "impact_blob",      "impact_corner", "energy_ledger", "standing_wave",
+      "resume", "translating_tank", "accelerating_tank", "oscillating_tank", "rotating_tank", "piston_stroke"};
   return names;
 }
 
@@ -548,6 +548,21 @@ void check_rotating_tank(CheckResult& r, const CheckContext& ctx, const fs::path
   rec.escapes("rotating_tank_escaped_total", number_at(s, "/penetration/escaped_total"));
 }
 
+// A piston pushes into a resting pool (piston_stroke.json at dx = 0.02): the water's thrust on it
+// at release against the hydrostatic ρ g h²/2, the ledger with the drive's work, and no particle
+// behind the moving face.
+void check_piston_stroke(CheckResult& r, const CheckContext& ctx, const fs::path& dir) {
+  const auto c = run_case_child(ctx, ctx.experiments_dir / "piston_stroke.json", dir / "out", {"resolution.dx=0.02"}, "", r.command);
+  if (refused_up_front(r, c) || !ran_ok(r, c, true)) return;
+  const json& s = c.summary;
+  Recorder rec(r, ctx);
+  constexpr double kThrust = 1000.0 * 9.81 * 0.2 * 0.2 / 2.0;  // N/m: ρ0 g h²/2, h = 0.2 m (experiments/piston_stroke.json)
+  rec.bound("piston_stroke_thrust_at_rest_abs_rel_error",
+            std::abs(-number_at(s, "/moving_walls/bodies/piston/fx_at_release") / kThrust - 1.0));
+  rec.bound("piston_stroke_energy_residual_max_rel", number_at(s, "/drift/energy_residual_max_rel"));
+  rec.escapes("piston_stroke_escaped_total", number_at(s, "/penetration/escaped_total"));
+}
+
 CheckResult run_check(const std::string& check, const CheckContext& ctx) {
   CheckResult r;
   r.check = check;
@@ -576,6 +591,8 @@ CheckResult run_check(const std::string& check, const CheckContext& ctx) {
       check_oscillating_tank(r, ctx, dir);
     else if (check == "rotating_tank")
       check_rotating_tank(r, ctx, dir);
+    else if (check == "piston_stroke")
+      check_piston_stroke(r, ctx, dir);
     else
       r.problems.push_back("no check named '" + check + "'");
   } catch (const std::exception& e) {

@@ -222,6 +222,13 @@ const std::vector<Column>& column_catalogue() {
        "with its water (m/s)"},
       {"container_fx_abs_max", "|Fx| max", "/moving_walls/container_fx_abs_max", Kind::Rel,
        "the largest |horizontal force| of the fluid on the container (N per m)"},
+      {"wavemaker_H_rel_error", "H err", "/validation/wavemaker/H_rel_error", Kind::Rel,
+       "H/H_lin - 1 at the first probe: the wave height (least-squares first harmonic over the window) against linear "
+       "wavemaker theory's H/S times the stroke (1)"},
+      {"wavemaker_H_second_over_first", "H2/H1", "/validation/wavemaker/H_second_over_first", Kind::Rel,
+       "the wave height at the second probe over the first's: 1 for an undamped wave, below it the scheme's damping (1)"},
+      {"wavemaker_wavelength_rel_error", "λ err", "/validation/wavemaker/wavelength_rel_error", Kind::Rel,
+       "λ/λ_lin - 1: the wavelength from the phase lag between the two probes against ω² = g k tanh kh (1)"},
       // ---- the plugin's own facts
       {"n_used", "n_used", "/boundary_summary/fitted_shape/n", Kind::Int,
        "exponent n of the 2nP well that catenary_2np fitted to, and used as, a container that is not a 2nP "
@@ -267,6 +274,17 @@ std::vector<Column> columns(std::initializer_list<const char*> keys) {
 void add_present(std::vector<Column>& cols, const std::vector<nlohmann::json>& rows, std::initializer_list<const char*> keys) {
   for (const auto& c : columns(keys))
     if (any_row_has(rows, c)) cols.push_back(c);
+}
+
+// The wall bodies any row has (summary.json moving_walls.bodies).
+std::set<std::string> body_names(const std::vector<nlohmann::json>& rows) {
+  std::set<std::string> bodies;
+  for (const auto& r : rows) {
+    const auto* b = find_value(r, "/moving_walls/bodies");
+    if (b && b->is_object())
+      for (auto it = b->begin(); it != b->end(); ++it) bodies.insert(it.key());
+  }
+  return bodies;
 }
 
 std::set<std::string> probe_names(const std::vector<nlohmann::json>& rows) {
@@ -319,7 +337,15 @@ std::vector<Column> comparison_columns(const std::vector<nlohmann::json>& rows, 
                "drive_work_rel",
                "wall_work_own_frame_rel",
                "relative_speed_max",
-               "container_fx_abs_max"});
+               "container_fx_abs_max",
+               "wavemaker_H_rel_error",
+               "wavemaker_H_second_over_first",
+               "wavemaker_wavelength_rel_error"});
+  for (const auto& name : body_names(rows)) {
+    const Column c{"body_" + name + "_fx_abs_max", name + " |Fx| max", "/moving_walls/bodies/" + name + "/fx_abs_max", Kind::Rel,
+                   "the largest |horizontal force| of the fluid on wall body " + name + " (N per m; docs/metrics.md \"Wall loads\")"};
+    if (any_row_has(rows, c)) cols.push_back(c);
+  }
   for (const auto& name : probe_names(rows))
     for (const auto& c : probe_columns(name))
       if (any_row_has(rows, c)) cols.push_back(c);

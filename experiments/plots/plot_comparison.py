@@ -646,15 +646,30 @@ def save(fig, out, name):
     return path
 
 
+def moving_wall_name(cases):
+    """The moving wall whose loads are drawn: the container when it moves, else the first wall body
+    (series.csv <body>_fx)."""
+    for c in cases:
+        if c.column("container_fx"):
+            return "container"
+    for c in cases:
+        for key in c.series or {}:
+            if key.endswith("_fx") and key[:-3] + "_angle" in c.series:
+                return key[:-3]
+    return None
+
+
 def fig_wall_loads(cases, out):
-    """A moving container's load (series.csv container_fx, _fy, _moment) and the drive's work
-    (docs/metrics.md "Wall loads")."""
-    cases = [c for c in cases if c.column("container_fx")]
+    """A moving wall's load (series.csv container_fx, _fy, _moment, or a wall body's <name>_fx, ...)
+    and the drive's work (docs/metrics.md "Wall loads")."""
+    name = moving_wall_name(cases)
+    cases = [c for c in cases if name and c.column(name + "_fx")]
     if not cases:
         return None
-    panels = [("container_fx", "force of the fluid on the container, x (N/m)"),
-              ("container_fy", "force of the fluid on the container, y (N/m)"),
-              ("container_moment", "moment about the motion's pivot (N m/m)"),
+    what = "the container" if name == "container" else "wall body " + name
+    panels = [(name + "_fx", "force of the fluid on " + what + ", x (N/m)"),
+              (name + "_fy", "force of the fluid on " + what + ", y (N/m)"),
+              (name + "_moment", "moment about the motion's pivot (N m/m)"),
               ("drive_work", "work of the drive on the fluid, W_drive (J/m)")]
     fig, axes = plt.subplots(2, 2, figsize=(12, 7), sharex=True)
     for i, c in enumerate(cases):

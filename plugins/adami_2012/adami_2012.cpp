@@ -36,6 +36,9 @@ PluginInfo Adami2012::info() {
                        "dummy particles carried with the body; eq. 27 with the wall acceleration, p_w = [sum p_f W + (g - a_w).sum rho_f "
                        "r_wf W]/sum W; continuity with v_w, viscosity with 2 v_w - v~_w (Adami et al. 2012, eqs. 22, 23, 27)",
                        ""};
+  // Wall bodies (a piston, a gate): dummy layers inside each solid; a_w in eq. 27 and v_w in eq. 23
+  // are the dummy particle's own body's (Adami et al. 2012, sec. 2.3: the wall's prescribed motion).
+  info.moving_walls.bodies = true;
   return info;
 }
 
@@ -58,7 +61,9 @@ void Adami2012::setup(const SetupContext& ctx, WallParticles& wall) {
   // Continuity sees the wall's velocity (vx, vy = 0); the viscous term the dummy velocity (vvx, vvy).
   wall.viscosity = no_slip_ ? WallViscosity::own_velocity : WallViscosity::none;
   layers_ = layers_param_ > 0 ? layers_param_ : common::layers_for_support(ctx.physics, offset_, layer_spacing_);
-  common::place_wall_layers(ctx.container, ctx.physics, layers_, offset_, layer_spacing_, spacing_, wall);
+  // The container's layers behind its wall, each wall body's inside its solid (API 4), each
+  // particle tagged with its body.
+  common::place_wall_layers_in_bodies(ctx, layers_, offset_, layer_spacing_, spacing_, wall);
 }
 
 void Adami2012::refresh_wall_particles(const StepContext& ctx, const FluidParticles& f, WallParticles& wall) {
@@ -72,8 +77,10 @@ void Adami2012::refresh_wall_particles(const StepContext& ctx, const FluidPartic
   const double* fvy = f.vy.data();
   const double* fp = f.p.data();
   const double* frho = f.rho.data();
-  const BodyKinematics& k = ctx.container_kinematics();  // the core carried the dummy particles (API 4)
-  const bool moving = k.moving;
+  // The core carried the dummy particles with their bodies (API 4); a_w is each one's own body's.
+  const WallMotion* motion = ctx.motion;
+  const BodyKinematics& container = ctx.container_kinematics();
+  const bool moving = motion ? motion->moving() : container.moving;
   ph.kernel.visit([&](const auto& kernel) {
 #pragma omp parallel for schedule(static)
     for (std::size_t b = 0; b < nw; ++b) {
@@ -87,8 +94,12 @@ void Adami2012::refresh_wall_particles(const StepContext& ctx, const FluidPartic
         s.vx += fvx[j] * w;
         s.vy += fvy[j] * w;
       });
-      // Eq. 27 with the wall's acceleration at the dummy particle (a_w = 0 for a fixed wall).
-      const geometry::Point2 aw = moving ? k.acceleration_at({wall.x[b], wall.y[b]}) : geometry::Point2{};
+      // Eq. 27 with the acceleration of the dummy particle's body there (a_w = 0 for a fixed wall).
+      geometry::Point2 aw{};
+      if (moving) {
+        const BodyKinematics& k = motion ? motion->bodies[static_cast<std::size_t>(wall.body[b])].kinematics : container;
+        if (k.moving) aw = k.acceleration_at({wall.x[b], wall.y[b]});
+      }
       const AdamiWallState st = adami_wall_state(s, ph.gx - aw.x, ph.gy - aw.y, ph.eos, clip_);
       wall.p[b] = st.p;
       wall.rho[b] = st.rho;

@@ -40,6 +40,9 @@ Moving walls
     acceleration at the dummy particle, p_w = [Σ p_f W + (g − a_w)·Σ ρ_f r_wf W]/Σ W, a_w = c̈ + α
     ẑ×r − ω² r exact from the motion law; eq. 23's no-slip velocity 2v_w − ṽ_w in the viscous term
     (Adami, Hu & Adams 2012, §2.3).
+    Wall bodies (a piston, a gate; plugin API 4): the same layers inside each body's solid, each
+    dummy particle tagged with its body and carried with it; a_w in eq. 27 and v_w in eq. 23 are
+    that body's at the dummy particle (the paper's wall of prescribed motion, per body).
 
 Usage
     | parameter              | meaning                                                                                              | unit   | default |

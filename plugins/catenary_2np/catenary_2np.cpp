@@ -57,6 +57,11 @@ PluginInfo Catenary2nP::info() {
                        "the wall force and the arc-length refill in the container frame, on relative positions and velocities (the "
                        "dissertation's fixed-wall algorithm in the body frame)",
                        ""};
+  // Wall bodies are refused: the wall is the one fitted 2nP curve of the container.
+  info.moving_walls.bodies_limitation =
+      "the wall is the dissertation's analytic 2nP-catenary curve (sec. 5.1.6, eq. 5.6) fitted to the container, a well holding the "
+      "fluid from below; a body standing in the fluid (a piston, a gate) is a closed solid with the fluid outside it and has no such "
+      "form, and the wall force, the arc-length refill and the confinement are defined against that one curve";
   return info;
 }
 

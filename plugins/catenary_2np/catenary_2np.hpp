@@ -89,6 +89,9 @@ Moving walls
     The wall force and the arc-length refill run in the container's frame on relative positions and
     velocities (plugins/common/container_frame.hpp; nothing is integrated there, so no fictitious
     force enters); the 2nP well moves rigidly with the container.
+    Wall bodies (a piston, a gate; plugin API 4) are refused (moving_walls.bodies = false): the
+    wall is the 2nP curve fitted to the container (§5.1.6, eq. 5.6), a well holding the fluid from
+    below; a solid standing in the fluid has no such form.
 
 Usage
     | parameter   | meaning                                                                                                                                                                   | unit | default  |

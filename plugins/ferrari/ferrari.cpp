@@ -43,6 +43,9 @@ PluginInfo Ferrari::info() {
       true,
       "point-symmetric images in the container frame: u_g = 2 v_w - u for a translating wall (Ferrari et al. 2009 with the wall velocity)",
       ""};
+  // Wall bodies (a piston, a gate): markers on each body's surface, each fluid particle mirrored
+  // through them in the body's frame (the construction uses only the markers and their normals).
+  info.moving_walls.bodies = true;
   return info;
 }
 
@@ -62,35 +65,44 @@ void Ferrari::setup(const SetupContext& ctx, WallParticles& wall) {
   kernel_ = ph.kernel;
   run_away_.reset(ctx.fluid, ph.dx);
   const double d = offset_ * ph.dx;
-  const auto curve = d > 0 ? ctx.container.offset(d) : nullptr;
-  const auto& line = curve ? *curve : ctx.container;
-  x_.clear();
-  y_.clear();
-  nx_.clear();
-  ny_.clear();
-  ds_.clear();
+  markers_.clear();
+  body_run_away_.clear();
+  body_names_.clear();
   wall.clear();
   wall.joins_sums = false;  // markers: no force, no part in the core's sums
   wall.wants_density_rate = false;
   wall.positions_change = false;
-  for (const auto& s : line.sample_by_arc_length(spacing_ * ph.dx)) {
-    x_.push_back(s.point.x);
-    y_.push_back(s.point.y);
-    nx_.push_back(s.normal.x);
-    ny_.push_back(s.normal.y);
-    ds_.push_back(0.5 * (s.spacing_prev + s.spacing_next));
-    wall.push_back(s.point.x, s.point.y, 0.0, 0.0, ph.eos.rho0, 0.0, ph.eos.c0, ph.fluid_mass, s.normal.x, s.normal.y, 0, -1);
-  }
+  // The container's markers on its wall, then each wall body's on its surface (API 4: a body's
+  // shape is a solid view, normals into the fluid, offset into the solid), tagged with the body.
+  for_each_wall_body(ctx, [&](std::size_t b, const WallBody& body) {
+    const auto curve = d > 0 ? body.shape->offset(d) : nullptr;
+    const auto& line = curve ? *curve : *body.shape;
+    Markers& m = markers_.emplace_back();
+    for (const auto& s : line.sample_by_arc_length(spacing_ * ph.dx)) {
+      m.x.push_back(s.point.x);
+      m.y.push_back(s.point.y);
+      m.nx.push_back(s.normal.x);
+      m.ny.push_back(s.normal.y);
+      m.ds.push_back(0.5 * (s.spacing_prev + s.spacing_next));
+      wall.push_back(s.point.x, s.point.y, 0.0, 0.0, ph.eos.rho0, 0.0, ph.eos.c0, ph.fluid_mass, s.normal.x, s.normal.y, 0, -1,
+                     static_cast<std::int32_t>(b));
+    }
+    if (b > 0) {
+      body_run_away_.push_back(run_away_);
+      body_run_away_.back().reset(ctx.fluid, ph.dx);
+      body_names_.push_back(body.name);
+    }
+  });
   // Reach: the ghost 2x_w − x_i is within i's support 2h iff |x_i − x_w| < h.
-  grid_.build(x_.data(), y_.data(), x_.size(), h_);
+  for (auto& m : markers_) m.grid.build(m.x.data(), m.y.data(), m.x.size(), h_);
 }
 
 // The wall particles in reach of (xi, yi) with the weight of their ghost (see the header).
-#define FERRARI_GATHER(XI, YI, NEAR, TAKEN)                                                                          \
-  NEAR.clear();                                                                                                      \
-  grid_.for_each_neighbour(XI, YI, x_.data(), y_.data(), h_, [&](std::uint32_t w, double rx, double ry, double r2) { \
-    if (rx * nx_[w] + ry * ny_[w] > 0.0 && r2 > 0.0) NEAR.push_back({w, rx, ry, r2, row_factor_ * ds_[w] / dx_});    \
-  });                                                                                                                \
+#define FERRARI_GATHER(M, XI, YI, NEAR, TAKEN)                                                                          \
+  NEAR.clear();                                                                                                         \
+  M.grid.for_each_neighbour(XI, YI, M.x.data(), M.y.data(), h_, [&](std::uint32_t w, double rx, double ry, double r2) { \
+    if (rx * M.nx[w] + ry * M.ny[w] > 0.0 && r2 > 0.0) NEAR.push_back({w, rx, ry, r2, row_factor_ * M.ds[w] / dx_});    \
+  });                                                                                                                   \
   if (one_image_ && !NEAR.empty()) normalise(NEAR, TAKEN);
 
 namespace {
@@ -121,20 +133,22 @@ void normalise_groups(std::vector<Near>& near, std::vector<char>& taken, const W
 }  // namespace
 
 std::vector<Ferrari::GhostView> Ferrari::ghosts_of(double xi, double yi) const {
-  std::vector<Near> near;
-  std::vector<char> taken;
-  auto normalise = [&](std::vector<Near>& nr, std::vector<char>& tk) {
-    normalise_groups(
-        nr, tk, [&](double r) { return kernel_.w(r); }, nx_.data(), ny_.data(), group_cos_, dx_);
-  };
-  FERRARI_GATHER(xi, yi, near, taken)
   std::vector<GhostView> out;
-  for (const auto& n : near) out.push_back({2.0 * x_[n.w] - xi, 2.0 * y_[n.w] - yi, n.weight});
+  for (const Markers& m : markers_) {
+    std::vector<Near> near;
+    std::vector<char> taken;
+    auto normalise = [&](std::vector<Near>& nr, std::vector<char>& tk) {
+      normalise_groups(
+          nr, tk, [&](double r) { return kernel_.w(r); }, m.nx.data(), m.ny.data(), group_cos_, dx_);
+    };
+    FERRARI_GATHER(m, xi, yi, near, taken)
+    for (const auto& n : near) out.push_back({2.0 * m.x[n.w] - xi, 2.0 * m.y[n.w] - yi, n.weight});
+  }
   return out;
 }
 
 template <class K>
-void Ferrari::terms(const K& kernel, const Physics& ph, const FluidParticles& f, WallTerms& out) const {
+void Ferrari::terms(const K& kernel, const Physics& ph, const Markers& m, const FluidParticles& f, WallTerms& out) const {
   const std::size_t n = f.size();
   const double h = ph.h, eta2 = (ph.eta_factor * h) * (ph.eta_factor * h), alpha = ph.alpha, beta = ph.beta;
 #pragma omp parallel
@@ -143,12 +157,12 @@ void Ferrari::terms(const K& kernel, const Physics& ph, const FluidParticles& f,
     std::vector<char> taken;
     auto normalise = [&](std::vector<Near>& nr, std::vector<char>& tk) {
       normalise_groups(
-          nr, tk, [&](double r) { return kernel.w(r); }, nx_.data(), ny_.data(), group_cos_, dx_);
+          nr, tk, [&](double r) { return kernel.w(r); }, m.nx.data(), m.ny.data(), group_cos_, dx_);
     };
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       const double xi = f.x[i], yi = f.y[i];
-      FERRARI_GATHER(xi, yi, near, taken)
+      FERRARI_GATHER(m, xi, yi, near, taken)
       if (near.empty()) continue;
       const double vxi = f.vx[i], vyi = f.vy[i], rhoi = f.rho[i], pi = f.p[i], ci = f.c[i], mi = f.mass[i];
       const double rhoG = rhoi, pG = pi, cG = ci;  // copied from i
@@ -156,7 +170,7 @@ void Ferrari::terms(const K& kernel, const Physics& ph, const FluidParticles& f,
       double ax = 0, ay = 0, drho = 0;
       for (const auto& g : near) {
         if (g.weight <= 0.0) continue;
-        const double nx = nx_[g.w], ny = ny_[g.w];
+        const double nx = m.nx[g.w], ny = m.ny[g.w];
         // x_i − x_G = 2 (x_i − x_w)
         const double dx = 2.0 * g.rx, dy = 2.0 * g.ry, r = 2.0 * std::sqrt(g.r2);
         const double fr = kernel.dw_dr(r) / r;
@@ -187,30 +201,94 @@ void Ferrari::terms(const K& kernel, const Physics& ph, const FluidParticles& f,
 }
 
 void Ferrari::fixed_wall_terms(const StepContext& ctx, const FluidParticles& fluid, WallTerms& out) {
-  ctx.physics.kernel.visit([&](const auto& kernel) { terms(kernel, ctx.physics, fluid, out); });
+  ctx.physics.kernel.visit([&](const auto& kernel) { terms(kernel, ctx.physics, markers_.front(), fluid, out); });
+}
+
+// A wall body's terms: on the fluid as it is when the body stands still, otherwise in the body's
+// frame on relative positions and velocities (as common/container_frame.hpp runs the container's),
+// the accelerations turned back into world axes.
+void Ferrari::body_terms(const StepContext& ctx, std::size_t body, const FluidParticles& fluid, WallTerms& out) {
+  const BodyKinematics& k = ctx.motion->bodies[body].kinematics;
+  const Markers& m = markers_[body];
+  if (!k.moving) {
+    ctx.physics.kernel.visit([&](const auto& kernel) { terms(kernel, ctx.physics, m, fluid, out); });
+    return;
+  }
+  to_body_frame(k, fluid, body_frame_);
+  body_out_.resize_and_zero(fluid.size());
+  ctx.physics.kernel.visit([&](const auto& kernel) { terms(kernel, ctx.physics, m, body_frame_, body_out_); });
+  for (std::size_t i = 0; i < fluid.size(); ++i) {
+    const geometry::Point2 a = k.rotate({body_out_.ax[i], body_out_.ay[i]});
+    out.ax[i] += a.x;
+    out.ay[i] += a.y;
+    out.drho[i] += body_out_.drho[i];
+  }
+}
+
+// A wall body's run-away return (run_away = reflect), in its frame when it moves: the particles
+// it returned go back to the world, the others are left as they were.
+void Ferrari::body_constrain(const StepContext& ctx, std::size_t body, FluidParticles& fluid) {
+  const WallBody& w = ctx.motion->bodies[body];
+  common::RunAwayReflection& r = body_run_away_[body - 1];
+  if (!w.kinematics.moving) return r.apply(*w.shape, fluid);
+  const BodyKinematics& k = w.kinematics;
+  to_body_frame(k, fluid, body_frame_);
+  const FluidParticles before = body_frame_;
+  r.apply(*w.shape, body_frame_);
+  for (std::size_t i = 0; i < fluid.size(); ++i) {
+    if (body_frame_.x[i] == before.x[i] && body_frame_.y[i] == before.y[i] && body_frame_.vx[i] == before.vx[i] &&
+        body_frame_.vy[i] == before.vy[i])
+      continue;
+    const geometry::Point2 x = k.to_world({body_frame_.x[i], body_frame_.y[i]});
+    const geometry::Point2 v = k.rotate({body_frame_.vx[i], body_frame_.vy[i]}) + k.velocity_at(x);
+    fluid.x[i] = x.x;
+    fluid.y[i] = x.y;
+    fluid.vx[i] = v.x;
+    fluid.vy[i] = v.y;
+  }
 }
 
 void Ferrari::fixed_wall_constrain(const StepContext& ctx, FluidParticles& fluid) { run_away_.apply(ctx.container, fluid); }
 
-nlohmann::json Ferrari::save_state() const { return run_away_.state(); }
+nlohmann::json Ferrari::save_state() const {
+  nlohmann::json j = run_away_.state();
+  if (!body_run_away_.empty()) {
+    j["bodies_run_away"] = nlohmann::json::array();
+    for (const auto& r : body_run_away_) j["bodies_run_away"].push_back(r.state());
+  }
+  return j;
+}
 
-void Ferrari::load_state(const nlohmann::json& state) { run_away_.restore(state); }
+void Ferrari::load_state(const nlohmann::json& state) {
+  run_away_.restore(state);
+  if (state.contains("bodies_run_away"))
+    for (std::size_t b = 0; b < body_run_away_.size() && b < state.at("bodies_run_away").size(); ++b)
+      body_run_away_[b].restore(state.at("bodies_run_away").at(b));
+}
 
 nlohmann::json Ferrari::run_summary() const {
-  nlohmann::json j = {{"wall_particles", x_.size()},
+  std::size_t markers = 0;
+  for (const auto& m : markers_) markers += m.x.size();
+  nlohmann::json j = {{"wall_particles", markers},
                       {"weighting", one_image_           ? "one_image"
                                     : row_factor_ == 2.0 ? "mirrored_row"
                                                          : "per_wall_particle"}};
   j.update(run_away_.summary());
+  if (run_away_.enabled())
+    for (std::size_t b = 0; b < body_run_away_.size(); ++b) j["bodies"][body_names_[b]] = body_run_away_[b].summary();
   return j;
 }
 
 void Ferrari::add_wall_terms(const StepContext& ctx, const FluidParticles& fluid, WallParticles&, WallTerms& out) {
   common::wall_terms_in_frame(frame_, ctx, fluid, out,
                               [&](const StepContext& c, const FluidParticles& f, WallTerms& o) { fixed_wall_terms(c, f, o); });
+  if (ctx.motion)
+    for (std::size_t b = 1; b < markers_.size() && b < ctx.motion->bodies.size(); ++b) body_terms(ctx, b, fluid, out);
 }
 void Ferrari::constrain(const StepContext& ctx, FluidParticles& fluid) {
   common::constraint_in_frame(frame_, ctx, fluid, [&](const StepContext& c, FluidParticles& f) { fixed_wall_constrain(c, f); });
+  if (ctx.motion)
+    for (std::size_t b = 1; b < markers_.size() && b < ctx.motion->bodies.size(); ++b) body_constrain(ctx, b, fluid);
 }
 
 }  // namespace wallbench::plugins

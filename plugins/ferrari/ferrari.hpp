@@ -93,6 +93,11 @@ Moving walls
     Images in the container's frame (plugins/common/container_frame.hpp): point symmetry of the
     relative velocity, u_g = 2v_w − u for a translating wall (Ferrari et al. 2009 with the wall's
     velocity; exact under rotation too, the wall point being the midpoint).
+    Wall bodies (a piston, a gate; plugin API 4): markers on each body's surface, tagged with the
+    body (the core carries them); each fluid particle is point-mirrored through every body's markers
+    in reach, in that body's frame as for the container (the construction uses only the markers and
+    their normals, and a point mirror through a marker in front of the particle lies in the solid,
+    at a body's 270° corners too). The run-away return, when on, is applied per body in its frame.
 
 Usage
     | parameter            | meaning                                                                                                                                                                                                                                                                                                                       | unit | default      |
@@ -114,6 +119,7 @@ Reference
     treatment with locally point-mirrored particles and the Rusanov density flux; section on boundary
     conditions). Dissertation §5.1.3.
 \*---------------------------------------------------------------------------------------------------*/
+#include <string>
 #include <vector>
 
 #include "wallbench/plugins/common/run_away_reflection.hpp"
@@ -142,8 +148,13 @@ class Ferrari final : public BoundaryTreatment {
   std::vector<GhostView> ghosts_of(double x, double y) const;
 
  private:
+  // One wall body's wall particles in its own frame (where it stands at t = 0) and their grid.
+  struct Markers {
+    std::vector<double> x, y, nx, ny, ds;
+    NeighbourGrid grid;
+  };
   template <class K>
-  void terms(const K& kernel, const Physics& ph, const FluidParticles& f, WallTerms& out) const;
+  void terms(const K& kernel, const Physics& ph, const Markers& m, const FluidParticles& f, WallTerms& out) const;
 
   bool one_image_;
   double row_factor_;
@@ -152,12 +163,18 @@ class Ferrari final : public BoundaryTreatment {
   common::RunAwayReflection run_away_;
   double dx_ = 0, h_ = 0;
   Kernel kernel_;
-  std::vector<double> x_, y_, nx_, ny_, ds_;
-  NeighbourGrid grid_;
+  std::vector<Markers> markers_;  // [0] the container's, [1...] each wall body's (API 4)
   // The fixed-wall terms; a moving container runs them in its frame (common/container_frame.hpp).
   void fixed_wall_terms(const StepContext& ctx, const FluidParticles& fluid, WallTerms& out);
   void fixed_wall_constrain(const StepContext& ctx, FluidParticles& fluid);
   mutable common::ContainerFrame frame_;  // a moving container's frame (common/container_frame.hpp)
+  // Wall bodies (API 4): each one's terms and run-away return in its own frame.
+  void body_terms(const StepContext& ctx, std::size_t body, const FluidParticles& fluid, WallTerms& out);
+  void body_constrain(const StepContext& ctx, std::size_t body, FluidParticles& fluid);
+  std::vector<common::RunAwayReflection> body_run_away_;  // [b − 1] for body b
+  std::vector<std::string> body_names_;
+  FluidParticles body_frame_;
+  WallTerms body_out_;
 };
 
 }  // namespace wallbench::plugins

@@ -59,6 +59,12 @@ PluginInfo GhostTangent::info() {
                        "ghosts mirrored in the container frame: image velocity = wall velocity at the image + the mirrored relative "
                        "velocity (Colagrossi & Landrini 2003 with the wall velocity)",
                        ""};
+  // Wall bodies are refused: every corner of a solid body is re-entrant seen from the fluid.
+  info.moving_walls.bodies_limitation =
+      "every corner of a wall body is re-entrant seen from the fluid (270 deg for a plate or a box), where mirror images about the "
+      "wall tangent of the fluid beside one face land in the fluid beyond the corner - the limit for which this plugin refuses "
+      "re-entrant containers (the dissertation's review: ghosts are hard for complex geometry); its boundary points, mirrors and "
+      "run-away return are also built on the container alone";
   return info;
 }
 

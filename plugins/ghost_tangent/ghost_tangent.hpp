@@ -80,6 +80,10 @@ Moving walls
     velocity — Colagrossi & Landrini (2003) with the wall's velocity: for a translating wall exactly
     u_g = u − 2((u − U)·n)n (free slip) and 2U − u (no slip); under rotation the free-slip image's
     tangential part carries ω×(x_g − x_i), of order ωh.
+    Wall bodies (a piston, a gate; plugin API 4) are refused (moving_walls.bodies = false): every
+    corner of a solid body is re-entrant seen from the fluid (270° for a plate or a box), where the
+    tangent mirrors of the fluid beside one face land in the fluid beyond the corner — the limit for
+    which this plugin refuses re-entrant containers (ContainerSupport above).
 
 Usage
     | parameter        | meaning                                                                                                                                                                                                                                                                 | unit | default          |

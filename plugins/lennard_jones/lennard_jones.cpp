@@ -21,7 +21,11 @@ PluginInfo LennardJones::info() {
         "dt <= factor / omega, omega^2 = sum_b |dg/dr| (leapfrog stable below 2; 0.1 keeps its energy error (omega dt)^2/4 <= 0.25 %); 0 = "
         "no extra bound"}}};
   info.moving_walls = {
-      true, "evaluated in the container frame: the force of the moved wall particles on the relative position (Monaghan 1994)", ""};
+      true,
+      "evaluated in the container frame: the force of the moved wall particles on the relative position (Monaghan 1994); wall bodies: "
+      "one boundary line per body, each acting in that body's frame",
+      ""};
+  info.moving_walls.bodies = true;  // one boundary line per body, each evaluated in that body's frame
   return info;
 }
 
@@ -42,53 +46,80 @@ void LennardJones::setup(const SetupContext& ctx, WallParticles& wall) {
   const auto& ph = ctx.physics;
   D_ = D_param_ > 0.0 ? D_param_ : 5.0 * ph.gravity_magnitude() * ph.max_fall_height;  // Monaghan 1994: D = 5gH
   r0_ = r0_dx_ * ph.dx;
-  markers_.place(ctx.container, ph, offset_ * ph.dx, spacing_ * ph.dx, r0_ * (1.0 + 1e-9));
-  markers_.publish(wall, ph, ph.fluid_mass);
-}
-
-void LennardJones::fixed_wall_terms(const StepContext&, const FluidParticles& fluid, WallTerms& out) {
-  const double r0 = r0_, D = D_, p1 = p1_, p2 = p2_;
-  common::gather_wall_terms(fluid, markers_, out, [&](std::size_t, std::uint32_t, double dx, double dy, double r2, double& ax, double& ay) {
-    const double f = factor(std::sqrt(r2), r0, D, p1, p2);  // D[(r0/r)^p1 − (r0/r)^p2]/r²
-    ax += f * dx;                                           // × r_ab
-    ay += f * dy;
+  // One boundary line per wall body, `offset` behind its wall: behind the container's curve, inside
+  // a body (a solid view: offset > 0 into the solid), in the body's own frame.
+  markers_.clear();
+  for_each_wall_body(ctx, [&](std::size_t body, const WallBody& w) {
+    markers_.emplace_back().place(body == 0 ? ctx.container : *w.shape, ph, offset_ * ph.dx, spacing_ * ph.dx, r0_ * (1.0 + 1e-9),
+                                  ctx.container);
   });
+  common::publish_bodies(markers_, wall, ph, ph.fluid_mass);
 }
 
-double LennardJones::fixed_wall_time_step(const StepContext& ctx, const FluidParticles& fluid) const {
-  if (!(dt_factor_ > 0.0)) return std::numeric_limits<double>::infinity();
+void LennardJones::fixed_wall_terms(const StepContext&, const FluidParticles& fluid, WallTerms& out, std::size_t body) {
   const double r0 = r0_, D = D_, p1 = p1_, p2 = p2_;
+  common::gather_wall_terms(fluid, markers_[body], out,
+                            [&](std::size_t, std::uint32_t, double dx, double dy, double r2, double& ax, double& ay) {
+                              const double f = factor(std::sqrt(r2), r0, D, p1, p2);  // D[(r0/r)^p1 − (r0/r)^p2]/r²
+                              ax += f * dx;                                           // × r_ab
+                              ay += f * dy;
+                            });
+}
+
+// One body's share of ω_a² = Σ_b k(r_ab), added to w2[i] (the sum runs over every body's particles).
+void LennardJones::fixed_wall_stiffness(const FluidParticles& fluid, std::size_t body, double* w2) const {
+  const double r0 = r0_, D = D_, p1 = p1_, p2 = p2_;
+  const auto& m = markers_[body];
   const std::size_t n = fluid.size();
-  double w2max = 0.0;
-#pragma omp parallel for reduction(max : w2max) schedule(static)
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    double w2 = 0.0;
-    markers_.for_each_near(fluid.x[i], fluid.y[i],
-                           [&](std::uint32_t, double, double, double r2) { w2 += stiffness(std::sqrt(r2), r0, D, p1, p2); });
-    w2max = std::max(w2max, w2);
+    double w2i = w2[i];
+    m.for_each_near(fluid.x[i], fluid.y[i],
+                    [&](std::uint32_t, double, double, double r2) { w2i += stiffness(std::sqrt(r2), r0, D, p1, p2); });
+    w2[i] = w2i;
   }
-  // Diagnostic: the largest ω·dt the other criteria would have taken (ctx.dt = the core's choice so far).
-  max_omega_dt_ = std::max(max_omega_dt_, std::sqrt(w2max) * ctx.dt);
-  return w2max > 0.0 ? dt_factor_ / std::sqrt(w2max) : std::numeric_limits<double>::infinity();
 }
 
 nlohmann::json LennardJones::run_summary() const {
-  return {{"boundary_particles", markers_.size()},
-          {"D_used", D_},
-          {"r0_used", r0_},
-          {"p1", p1_},
-          {"p2", p2_},
-          {"max_bp_spacing", markers_.max_spacing()},
-          {"max_omega_dt_before_bound", max_omega_dt_}};
+  std::size_t count = 0;
+  double spacing = 0.0;
+  for (const auto& m : markers_) {
+    count += m.size();
+    spacing = std::max(spacing, m.max_spacing());
+  }
+  nlohmann::json s = {{"boundary_particles", count},
+                      {"D_used", D_},
+                      {"r0_used", r0_},
+                      {"p1", p1_},
+                      {"p2", p2_},
+                      {"max_bp_spacing", spacing},
+                      {"max_omega_dt_before_bound", max_omega_dt_}};
+  if (markers_.size() > 1) {
+    s["boundary_particles_per_body"] = nlohmann::json::array();
+    for (const auto& m : markers_) s["boundary_particles_per_body"].push_back(m.size());
+  }
+  return s;
 }
 
+// The fixed-wall force of each body's boundary particles, in that body's frame (relative position).
 void LennardJones::add_wall_terms(const StepContext& ctx, const FluidParticles& fluid, WallParticles&, WallTerms& out) {
-  common::wall_terms_in_frame(frame_, ctx, fluid, out,
-                              [&](const StepContext& c, const FluidParticles& f, WallTerms& o) { fixed_wall_terms(c, f, o); });
+  for (std::size_t body = 0; body < markers_.size(); ++body)
+    common::wall_terms_in_body_frame(frame_, ctx, body, fluid, out,
+                                     [&](const StepContext& c, const FluidParticles& f, WallTerms& o) { fixed_wall_terms(c, f, o, body); });
 }
+// ω_a² summed over every body's boundary particles, each body's share in its frame (k(r) is a scalar
+// of the relative position, so the shares add); the bound from its largest value.
 double LennardJones::max_time_step(const StepContext& ctx, const FluidParticles& fluid) const {
-  return common::time_step_in_frame(frame_, ctx, fluid,
-                                    [&](const StepContext& c, const FluidParticles& f) { return fixed_wall_time_step(c, f); });
+  if (!(dt_factor_ > 0.0)) return std::numeric_limits<double>::infinity();
+  w2_.assign(fluid.size(), 0.0);
+  for (std::size_t body = 0; body < markers_.size(); ++body)
+    common::in_body_frame(frame_, ctx, body, fluid,
+                          [&](const StepContext&, const FluidParticles& f) { fixed_wall_stiffness(f, body, w2_.data()); });
+  double w2max = 0.0;
+  for (const double w2 : w2_) w2max = std::max(w2max, w2);
+  // Diagnostic: the largest ω·dt the other criteria would have taken (ctx.dt = the core's choice so far).
+  max_omega_dt_ = std::max(max_omega_dt_, std::sqrt(w2max) * ctx.dt);
+  return w2max > 0.0 ? dt_factor_ / std::sqrt(w2max) : std::numeric_limits<double>::infinity();
 }
 
 }  // namespace wallbench::plugins

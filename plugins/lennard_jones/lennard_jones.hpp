@@ -60,6 +60,12 @@ Measured
 Moving walls
     Evaluated in the container's frame (plugins/common/container_frame.hpp) on the position relative
     to the moved wall particles (Monaghan 1994); no velocity enters the force.
+    Wall bodies (a piston, gate or flap; plugin_api.hpp WallBody): one boundary line per body,
+    `offset` behind its faces inside the solid, placed from the body's shape and carried with it.
+    Each body's particles act in that body's frame (container_frame.hpp BodyFrame: the position
+    relative to that body), and the forces of all bodies add; the step bound sums ω_a² over the
+    boundary particles of every body acting on a. D = 5 g H (H the scenario's fall height) and
+    r0 = dx are the same for every body.
 
 Usage
     | parameter           | meaning                                                                                                                                          | unit    | default |
@@ -83,6 +89,7 @@ Reference
 \*---------------------------------------------------------------------------------------------------*/
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "wallbench/plugins/common/wall_markers.hpp"
 #include "wallbench/plugin_api.hpp"
@@ -121,11 +128,14 @@ class LennardJones final : public BoundaryTreatment {
   double D_param_, p1_, p2_, r0_dx_, offset_, spacing_, dt_factor_;
   double D_ = 0.0, r0_ = 0.0;          // resolved
   mutable double max_omega_dt_ = 0.0;  // largest ω_max·dt of the core's criteria (diagnostic)
-  common::WallMarkers markers_;
-  // The fixed-wall terms; a moving container runs them in its frame (common/container_frame.hpp).
-  void fixed_wall_terms(const StepContext& ctx, const FluidParticles& fluid, WallTerms& out);
-  double fixed_wall_time_step(const StepContext& ctx, const FluidParticles& fluid) const;
-  mutable common::ContainerFrame frame_;  // a moving container's frame (common/container_frame.hpp)
+  // Per wall body (0: the container, then the scenario's bodies): its boundary line in its own frame.
+  std::vector<common::WallMarkers> markers_;
+  mutable std::vector<double> w2_;  // ω_a² per fluid particle, summed over the bodies
+  // The fixed-wall terms and stiffness of one body's boundary particles; a moving body runs them in
+  // its frame (common/container_frame.hpp BodyFrame).
+  void fixed_wall_terms(const StepContext& ctx, const FluidParticles& fluid, WallTerms& out, std::size_t body);
+  void fixed_wall_stiffness(const FluidParticles& fluid, std::size_t body, double* w2) const;
+  mutable common::BodyFrame frame_;  // a moving body's frame (common/container_frame.hpp)
 };
 
 }  // namespace wallbench::plugins

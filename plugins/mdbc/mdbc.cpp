@@ -53,6 +53,9 @@ PluginInfo ModifiedDynamicBoundary::info() {
                        "boundary particles and their ghost nodes carried with the body; the particle keeps the body velocity in every term "
                        "(English et al. 2022, DualSPHysics SlipMode 1 \"DBC vel=0\")",
                        ""};
+  // Wall bodies (a piston, a gate): layers inside each solid, ghost nodes mirrored across and
+  // carried with the particle's own body (DualSPHysics' mDBC applies to every boundary object).
+  info.moving_walls.bodies = true;
   return info;
 }
 
@@ -76,14 +79,18 @@ void ModifiedDynamicBoundary::setup(const SetupContext& ctx, WallParticles& wall
   wall.viscosity = WallViscosity::same_velocity;  // v_b = 0 in every term
   guards_.dx = ctx.physics.dx;
   layers_ = layers_param_ > 0 ? layers_param_ : common::layers_for_support(ctx.physics, offset_, layer_spacing_);
-  common::place_wall_layers(ctx.container, ctx.physics, layers_, offset_, layer_spacing_, spacing_, wall);
+  // The container's layers behind its wall, each wall body's inside its solid (API 4), each
+  // particle tagged with its body; its ghost node is mirrored across that body's own wall.
+  common::place_wall_layers_in_bodies(ctx, layers_, offset_, layer_spacing_, spacing_, wall);
+  std::vector<const geometry::Container*> shapes;
+  for_each_wall_body(ctx, [&](std::size_t, const WallBody& w) { shapes.push_back(w.shape); });
   const std::size_t n = wall.size();
   gx_.resize(n);
   gy_.resize(n);
   order_.assign(n, MdbcGhostValue::Order::none);
   ghost_body_.clear();
   for (std::size_t b = 0; b < n; ++b) {
-    const auto c = ctx.container.closest({wall.x[b], wall.y[b]});
+    const auto c = shapes.at(static_cast<std::size_t>(wall.body[b]))->closest({wall.x[b], wall.y[b]});
     gx_[b] = 2.0 * c.point.x - wall.x[b];
     gy_[b] = 2.0 * c.point.y - wall.y[b];
     ghost_body_.insert(ghost_body_.end(), {gx_[b], gy_[b]});  // carried with the body when it moves
@@ -103,11 +110,13 @@ void ModifiedDynamicBoundary::refresh_wall_particles(const StepContext& ctx, con
   const double* fm = f.mass.data();
   const double* frho = f.rho.data();
   // A moving wall carries its ghost nodes (DualSPHysics maps x_b + n_b with the motion): the
-  // boundary particles themselves the core carried (API 4).
-  const BodyKinematics& k = ctx.container_kinematics();
-  if (k.moving)
+  // boundary particles themselves the core carried (API 4). Each node moves with its particle's
+  // body; one at rest stands where setup put it.
+  if (ctx.motion && ctx.motion->moving())
     for (std::size_t b = 0; b < nw; ++b) {
-      const geometry::Point2 g = k.to_world({ghost_body_[2 * b], ghost_body_[2 * b + 1]});
+      const BodyKinematics& k = ctx.motion->bodies[static_cast<std::size_t>(wall.body[b])].kinematics;
+      const geometry::Point2 g0{ghost_body_[2 * b], ghost_body_[2 * b + 1]};
+      const geometry::Point2 g = k.moving ? k.to_world(g0) : g0;
       gx_[b] = g.x;
       gy_[b] = g.y;
     }

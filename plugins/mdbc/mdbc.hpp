@@ -48,6 +48,11 @@ Moving walls
     mapped by the motion, as DualSPHysics' MoveMatBound does); the particle keeps the body's
     velocity in every term: English et al. (2022)'s original mode, DualSPHysics SlipMode 1 ("DBC
     vel=0").
+    Wall bodies (a piston, a gate; plugin API 4): the same layers inside each body's solid, each
+    particle tagged with its body, so the core carries it with that body; its ghost node is mirrored
+    across that body's own wall at setup and moved with that body (DualSPHysics applies mDBC to every
+    boundary object alike). A body's corners are 270° seen from the fluid: the ghost nodes mirror
+    across the faces, none into the quadrant beyond a corner.
 
 Usage
     | parameter      | meaning                                                                                                                            | unit | default |
@@ -130,7 +135,7 @@ class ModifiedDynamicBoundary final : public BoundaryTreatment {
   bool clamp_;
   std::vector<double> gx_, gy_;  // ghost nodes (fixed walls: computed once in setup)
   std::vector<MdbcGhostValue::Order> order_;
-  std::vector<double> ghost_body_;  // ghost nodes (x, y) at setup: the body frame
+  std::vector<double> ghost_body_;  // ghost nodes (x, y) at setup: the frame of each particle's body
 };
 
 }  // namespace wallbench::plugins

@@ -23,8 +23,10 @@ PluginInfo Monaghan2005::info() {
         "lennard_jones); 0 = no extra bound (then a particle can step over the 1/y layer in one step)"}}};
   info.moving_walls = {
       true,
-      "evaluated in the container frame: the positional force of the moved boundary particles and their rotated normals (Monaghan 2005)",
+      "evaluated in the container frame: the positional force of the moved boundary particles and their rotated normals (Monaghan 2005); "
+      "wall bodies: one boundary line per body, each acting in that body's frame",
       ""};
+  info.moving_walls.bodies = true;  // one boundary line per body, each evaluated in that body's frame
   return info;
 }
 
@@ -39,22 +41,31 @@ void Monaghan2005::setup(const SetupContext& ctx, WallParticles& wall) {
   const auto& ph = ctx.physics;
   // Reach: q = y/h ≤ 2 and |x| ≤ Δp.
   const double reach = std::hypot(2.0 * ph.h, spacing_ * ph.dx) * (1.0 + 1e-9);
-  markers_.place(ctx.container, ph, offset_ * ph.dx, spacing_ * ph.dx, reach);
-  markers_.publish(wall, ph, mass_ratio_ * ph.fluid_mass);
-  // Re-entrant corners of the sampled line (the corners sample_by_arc_length always samples).
-  const auto moved = offset_ != 0.0 ? ctx.container.offset(offset_ * ph.dx) : nullptr;
-  const auto& line = moved ? *moved : ctx.container;
-  reentrant_.assign(markers_.size(), 0);
+  // One boundary line per wall body: the container's on its curve, a body's on its faces (a solid
+  // view: offset > 0 into the solid), in the body's own frame. A body's corners are re-entrant
+  // seen from the fluid (a plate's are 270°), so its corner particles take the rule above.
+  markers_.clear();
+  reentrant_.clear();
   reentrant_count_ = 0;
-  const std::size_t nb = markers_.size();
-  for (const auto& c : line.corners()) {
-    if (!c.reentrant() || nb < 3) continue;
-    for (std::size_t b = 0; b < nb; ++b)
-      if (std::hypot(markers_.x[b] - c.point.x, markers_.y[b] - c.point.y) < 1e-9 * ph.dx) {
-        reentrant_[b] = 1;
-        ++reentrant_count_;
-      }
-  }
+  for_each_wall_body(ctx, [&](std::size_t body, const WallBody& w) {
+    const geometry::Container& shape = body == 0 ? ctx.container : *w.shape;
+    auto& m = markers_.emplace_back();
+    m.place(shape, ph, offset_ * ph.dx, spacing_ * ph.dx, reach, ctx.container);
+    // Re-entrant corners of the sampled line (the corners sample_by_arc_length always samples).
+    const auto moved = offset_ != 0.0 ? shape.offset(offset_ * ph.dx) : nullptr;
+    const auto& line = moved ? *moved : shape;
+    auto& reentrant = reentrant_.emplace_back(m.size(), 0);
+    const std::size_t nb = m.size();
+    for (const auto& c : line.corners()) {
+      if (!c.reentrant() || nb < 3) continue;
+      for (std::size_t b = 0; b < nb; ++b)
+        if (std::hypot(m.x[b] - c.point.x, m.y[b] - c.point.y) < 1e-9 * ph.dx) {
+          reentrant[b] = 1;
+          ++reentrant_count_;
+        }
+    }
+  });
+  common::publish_bodies(markers_, wall, ph, mass_ratio_ * ph.fluid_mass);
 }
 
 // The geometry of boundary particle b for a fluid particle at r_ak = (dx, dy): normal distance y,
@@ -68,9 +79,10 @@ void Monaghan2005::setup(const SetupContext& ctx, WallParticles& wall) {
 // the corner BP and its neighbour still sum to 1 up to the corner; in the fan between the two
 // segments the nearest wall point is the corner itself: y = |r_ak|, χ = 1, along r̂_ak. Behind both
 // segments: no force (as y ≤ 0 elsewhere).
-bool Monaghan2005::law_geometry(std::uint32_t b, double dx, double dy, double& y, double& x, double& dp, double& ex, double& ey) const {
-  const auto& m = markers_;
-  if (!reentrant_[b]) {
+bool Monaghan2005::law_geometry(std::size_t body, std::uint32_t b, double dx, double dy, double& y, double& x, double& dp, double& ex,
+                                double& ey) const {
+  const auto& m = markers_[body];
+  if (!reentrant_[body][b]) {
     y = dx * m.nx[b] + dy * m.ny[b];               // y = r_ak·n_k
     if (!(y > 0.0)) return false;                  // guard before β/y (PySPH pitfall)
     const double t = dx * m.tx[b] + dy * m.ty[b];  // x = r_ak·t_k
@@ -108,13 +120,13 @@ bool Monaghan2005::law_geometry(std::uint32_t b, double dx, double dy, double& y
   return true;
 }
 
-void Monaghan2005::fixed_wall_terms(const StepContext& ctx, const FluidParticles& fluid, WallTerms& out) {
+void Monaghan2005::fixed_wall_terms(const StepContext& ctx, const FluidParticles& fluid, WallTerms& out, std::size_t body) {
   const auto& ph = ctx.physics;
   const double h = ph.h, mk = mass_ratio_ * ph.fluid_mass, beta_factor = beta_factor_;
-  const auto& m = markers_;
+  const auto& m = markers_[body];
   common::gather_wall_terms(fluid, m, out, [&](std::size_t i, std::uint32_t b, double dx, double dy, double, double& ax, double& ay) {
     double y, x, dp, ex, ey;
-    if (!law_geometry(b, dx, dy, y, x, dp, ex, ey)) return;
+    if (!law_geometry(body, b, dx, dy, y, x, dp, ex, ey)) return;
     const double c = chi(x, dp);
     if (c <= 0.0) return;
     const double ca = fluid.c[i];
@@ -129,47 +141,66 @@ void Monaghan2005::fixed_wall_terms(const StepContext& ctx, const FluidParticles
 // The stiffness bound (see the header): ω_a² = Σ_k [m_k/(m_a + m_k)] χ(x) |dΓ/dy| over the boundary
 // particles acting on a, |dΓ/dy| = (2/3) β/y² in the 1/y layer (monaghan_2005_profile.hpp, derived from
 // Monaghan 2005's Γ); dt ≤ dt_stiffness_factor / max_a ω_a, as lennard_jones bounds its own law.
-double Monaghan2005::fixed_wall_time_step(const StepContext& ctx, const FluidParticles& fluid) const {
-  if (!(dt_factor_ > 0.0)) return std::numeric_limits<double>::infinity();
+// One body's share, added to w2[i] (the sum runs over the boundary particles of every body).
+void Monaghan2005::fixed_wall_stiffness(const StepContext& ctx, const FluidParticles& fluid, std::size_t body, double* w2) const {
   const double h = ctx.physics.h, mk = mass_ratio_ * ctx.physics.fluid_mass, beta_factor = beta_factor_;
-  const auto& m = markers_;
+  const auto& m = markers_[body];
   const std::size_t n = fluid.size();
-  double w2max = 0.0;
-#pragma omp parallel for reduction(max : w2max) schedule(static)
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    double w2 = 0.0;
+    double w2i = w2[i];
     const double ca = fluid.c[i], mf = mk / (fluid.mass[i] + mk);
     m.for_each_near(fluid.x[i], fluid.y[i], [&](std::uint32_t b, double dx, double dy, double) {
       double y, x, dp, ex, ey;
-      if (!law_geometry(b, dx, dy, y, x, dp, ex, ey)) return;
+      if (!law_geometry(body, b, dx, dy, y, x, dp, ex, ey)) return;
       const double c = chi(x, dp);
       if (c <= 0.0) return;
-      w2 += mf * c * monaghan2005::Gamma_stiffness(y, h, beta_factor * ca * ca);
+      w2i += mf * c * monaghan2005::Gamma_stiffness(y, h, beta_factor * ca * ca);
     });
-    w2max = std::max(w2max, w2);
+    w2[i] = w2i;
   }
-  // Diagnostic: the largest ω·dt the core's own criteria would have taken (ctx.dt = its choice so far).
-  max_omega_dt_ = std::max(max_omega_dt_, std::sqrt(w2max) * ctx.dt);
-  return w2max > 0.0 ? dt_factor_ / std::sqrt(w2max) : std::numeric_limits<double>::infinity();
 }
 
 nlohmann::json Monaghan2005::run_summary() const {
-  return {{"boundary_particles", markers_.size()},
-          {"beta_factor", beta_factor_},
-          {"mass_ratio", mass_ratio_},
-          {"max_bp_spacing", markers_.max_spacing()},
-          {"reentrant_corner_bps", reentrant_count_},
-          {"dt_stiffness_factor", dt_factor_},
-          {"max_omega_dt_before_bound", max_omega_dt_}};
+  std::size_t count = 0;
+  double spacing = 0.0;
+  for (const auto& m : markers_) {
+    count += m.size();
+    spacing = std::max(spacing, m.max_spacing());
+  }
+  nlohmann::json s = {{"boundary_particles", count},
+                      {"beta_factor", beta_factor_},
+                      {"mass_ratio", mass_ratio_},
+                      {"max_bp_spacing", spacing},
+                      {"reentrant_corner_bps", reentrant_count_},
+                      {"dt_stiffness_factor", dt_factor_},
+                      {"max_omega_dt_before_bound", max_omega_dt_}};
+  if (markers_.size() > 1) {
+    s["boundary_particles_per_body"] = nlohmann::json::array();
+    for (const auto& m : markers_) s["boundary_particles_per_body"].push_back(m.size());
+  }
+  return s;
 }
 
+// The fixed-wall terms of each body's boundary particles, in that body's frame (relative position).
 void Monaghan2005::add_wall_terms(const StepContext& ctx, const FluidParticles& fluid, WallParticles&, WallTerms& out) {
-  common::wall_terms_in_frame(frame_, ctx, fluid, out,
-                              [&](const StepContext& c, const FluidParticles& f, WallTerms& o) { fixed_wall_terms(c, f, o); });
+  for (std::size_t body = 0; body < markers_.size(); ++body)
+    common::wall_terms_in_body_frame(frame_, ctx, body, fluid, out,
+                                     [&](const StepContext& c, const FluidParticles& f, WallTerms& o) { fixed_wall_terms(c, f, o, body); });
 }
+// ω_a² summed over every body's boundary particles, each body's share in its frame (ω is a scalar
+// of the relative position, so the shares add); the bound from its largest value.
 double Monaghan2005::max_time_step(const StepContext& ctx, const FluidParticles& fluid) const {
-  return common::time_step_in_frame(frame_, ctx, fluid,
-                                    [&](const StepContext& c, const FluidParticles& f) { return fixed_wall_time_step(c, f); });
+  if (!(dt_factor_ > 0.0)) return std::numeric_limits<double>::infinity();
+  w2_.assign(fluid.size(), 0.0);
+  for (std::size_t body = 0; body < markers_.size(); ++body)
+    common::in_body_frame(frame_, ctx, body, fluid,
+                          [&](const StepContext& c, const FluidParticles& f) { fixed_wall_stiffness(c, f, body, w2_.data()); });
+  double w2max = 0.0;
+  for (const double w2 : w2_) w2max = std::max(w2max, w2);
+  // Diagnostic: the largest ω·dt the core's own criteria would have taken (ctx.dt = its choice so far).
+  max_omega_dt_ = std::max(max_omega_dt_, std::sqrt(w2max) * ctx.dt);
+  return w2max > 0.0 ? dt_factor_ / std::sqrt(w2max) : std::numeric_limits<double>::infinity();
 }
 
 }  // namespace wallbench::plugins

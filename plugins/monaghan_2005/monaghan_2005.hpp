@@ -66,6 +66,13 @@ Moving walls
     Evaluated in the container's frame (plugins/common/container_frame.hpp): the force depends only
     on the position relative to the moved BPs and their turned normals (Monaghan 2005); no velocity
     enters it.
+    Wall bodies (a piston, gate or flap; plugin_api.hpp WallBody): one boundary line per body on its
+    faces, placed from the body's shape and carried with it. Each body's particles act with the
+    fixed-wall law in that body's frame (container_frame.hpp BodyFrame: the position relative to
+    that body), and the forces of all bodies add. A body's corners are re-entrant seen from the
+    fluid (a plate's are 270°), so its corner particles take the nearest-wall-point rule above. The
+    step bound sums ω_a² over the boundary particles of every body acting on a (a particle in a gap
+    between two walls feels both). β = beta_factor c_a² is the fluid particle's, whichever body.
 
 Usage
     | parameter           | meaning                                                                                                                                                                                                                   | unit | default |
@@ -120,17 +127,22 @@ class Monaghan2005 final : public BoundaryTreatment {
   }
 
  private:
-  bool law_geometry(std::uint32_t b, double dx, double dy, double& y, double& x, double& dp, double& ex, double& ey) const;
+  bool law_geometry(std::size_t body, std::uint32_t b, double dx, double dy, double& y, double& x, double& dp, double& ex,
+                    double& ey) const;
 
   double beta_factor_, mass_ratio_, offset_, spacing_, dt_factor_;
-  std::vector<char> reentrant_;  // per boundary particle: on a re-entrant corner
-  std::size_t reentrant_count_ = 0;
+  // Per wall body (0: the container, then the scenario's bodies): its boundary line in its own
+  // frame, and per boundary particle whether it is on a re-entrant corner.
+  std::vector<common::WallMarkers> markers_;
+  std::vector<std::vector<char>> reentrant_;
+  std::size_t reentrant_count_ = 0;  // over all bodies
   mutable double max_omega_dt_ = 0.0;
-  common::WallMarkers markers_;
-  // The fixed-wall terms; a moving container runs them in its frame (common/container_frame.hpp).
-  void fixed_wall_terms(const StepContext& ctx, const FluidParticles& fluid, WallTerms& out);
-  double fixed_wall_time_step(const StepContext& ctx, const FluidParticles& fluid) const;
-  mutable common::ContainerFrame frame_;  // a moving container's frame (common/container_frame.hpp)
+  mutable std::vector<double> w2_;  // ω_a² per fluid particle, summed over the bodies
+  // The fixed-wall terms and stiffness of one body's boundary particles; a moving body runs them in
+  // its frame (common/container_frame.hpp BodyFrame).
+  void fixed_wall_terms(const StepContext& ctx, const FluidParticles& fluid, WallTerms& out, std::size_t body);
+  void fixed_wall_stiffness(const StepContext& ctx, const FluidParticles& fluid, std::size_t body, double* w2) const;
+  mutable common::BodyFrame frame_;  // a moving body's frame (common/container_frame.hpp)
 };
 
 }  // namespace wallbench::plugins

@@ -27,8 +27,10 @@ PluginInfo MonaghanKos::info() {
        {"visc_wall", 0.0, "m^2/s", "SPHysics wall friction nu_wall (celij_BC_Monaghan_2D.f); 0 = off, free slip as published"}}};
   info.moving_walls = {true,
                        "evaluated in the container frame: boundary particles move with the wall, the approach factor uses the relative "
-                       "normal velocity (v_i - v_b).n (SPHysics movingPaddle_2D.f, monaghanBC_2D.f)",
+                       "normal velocity (v_i - v_b).n (SPHysics movingPaddle_2D.f, monaghanBC_2D.f); wall bodies: one BP line per body, "
+                       "each acting in that body's frame",
                        ""};
+  info.moving_walls.bodies = true;  // one BP line per body, each evaluated in that body's frame
   return info;
 }
 
@@ -49,20 +51,29 @@ void MonaghanKos::setup(const SetupContext& ctx, WallParticles& wall) {
   h_swl_ = common::height_or_fall_height(h_swl_param_, ph);
   // Reach: q = ψ/(2h) < 1 and |ξ| < Δb (the wider, π support); the friction uses the kernel support 2h.
   const double reach = std::hypot(2.0 * ph.h, spacing_ * ph.dx) * (1.0 + 1e-9);
-  markers_.place(ctx.container, ph, offset_ * ph.dx, spacing_ * ph.dx, reach);
-  markers_.publish(wall, ph, ph.fluid_mass);
-  eps_z_.resize(markers_.size());
-  for (std::size_t b = 0; b < markers_.size(); ++b) eps_z_[b] = eps_depth(markers_.elevation[b] - h_swl_, h_swl_, eps_z_min_);
+  // One BP line per wall body: the container's on its curve, a body's on its faces (a solid view:
+  // offset > 0 into the solid), in the body's own frame. ε(z) from each BP's elevation above the
+  // container's lowest point along −g at t = 0, whichever body it is on.
+  markers_.clear();
+  eps_z_.clear();
+  for_each_wall_body(ctx, [&](std::size_t body, const WallBody& w) {
+    const geometry::Container& shape = body == 0 ? ctx.container : *w.shape;
+    auto& m = markers_.emplace_back();
+    m.place(shape, ph, offset_ * ph.dx, spacing_ * ph.dx, reach, ctx.container);
+    auto& eps = eps_z_.emplace_back(m.size());
+    for (std::size_t b = 0; b < m.size(); ++b) eps[b] = eps_depth(m.elevation[b] - h_swl_, h_swl_, eps_z_min_);
+  });
+  common::publish_bodies(markers_, wall, ph, ph.fluid_mass);
 }
 
-void MonaghanKos::fixed_wall_terms(const StepContext& ctx, const FluidParticles& fluid, WallTerms& out) {
+void MonaghanKos::fixed_wall_terms(const StepContext& ctx, const FluidParticles& fluid, WallTerms& out, std::size_t body) {
   const auto& ph = ctx.physics;
   const double h = ph.h, c0 = ph.eos.c0, inv_h = 1.0 / h;
   const double eta2 = (ph.eta_factor * h) * (ph.eta_factor * h), support = ph.kernel.support();
-  const auto& m = markers_;
+  const auto& m = markers_[body];
   const Profile prof = profile_;
   const double A_factor = A_factor_, eps_u = eps_u_factor_, nu = visc_wall_;
-  const double* eps_z = eps_z_.data();
+  const double* eps_z = eps_z_[body].data();
   ph.kernel.visit([&](const auto& kernel) {
     common::gather_wall_terms(fluid, m, out, [&](std::size_t i, std::uint32_t b, double dx, double dy, double r2, double& ax, double& ay) {
       const double vx = fluid.vx[i], vy = fluid.vy[i];
@@ -76,7 +87,7 @@ void MonaghanKos::fixed_wall_terms(const StepContext& ctx, const FluidParticles&
           const double ci = fluid.c[i];
           const double A = A_factor * ci * ci * inv_h;                    // eq. 2.14
           const double R = normal_profile(psi, h, A);                     // eq. 2.13
-          const double u_perp = vx * m.nx[b] + vy * m.ny[b];              // v_BP = 0
+          const double u_perp = vx * m.nx[b] + vy * m.ny[b];              // v_BP = 0 (in its frame)
           const double eps = eps_z[b] + eps_velocity(u_perp, c0, eps_u);  // eqs. 2.16–2.18
           const double f = R * P * eps;
           ax += f * m.nx[b];
@@ -95,17 +106,30 @@ void MonaghanKos::fixed_wall_terms(const StepContext& ctx, const FluidParticles&
 }
 
 nlohmann::json MonaghanKos::run_summary() const {
-  return {{"boundary_particles", markers_.size()},
-          {"p_profile", profile_name_},
-          {"h_swl_used", h_swl_},
-          {"eps_u_factor", eps_u_factor_},
-          {"max_bp_spacing", markers_.max_spacing()},
-          {"note", "no force for psi <= 0 (as published): a particle that reaches the BP line is not pushed back"}};
+  std::size_t count = 0;
+  double spacing = 0.0;
+  for (const auto& m : markers_) {
+    count += m.size();
+    spacing = std::max(spacing, m.max_spacing());
+  }
+  nlohmann::json s = {{"boundary_particles", count},
+                      {"p_profile", profile_name_},
+                      {"h_swl_used", h_swl_},
+                      {"eps_u_factor", eps_u_factor_},
+                      {"max_bp_spacing", spacing},
+                      {"note", "no force for psi <= 0 (as published): a particle that reaches the BP line is not pushed back"}};
+  if (markers_.size() > 1) {
+    s["boundary_particles_per_body"] = nlohmann::json::array();
+    for (const auto& m : markers_) s["boundary_particles_per_body"].push_back(m.size());
+  }
+  return s;
 }
 
+// The fixed-wall terms of each body's BPs, in that body's frame (relative position and velocity).
 void MonaghanKos::add_wall_terms(const StepContext& ctx, const FluidParticles& fluid, WallParticles&, WallTerms& out) {
-  common::wall_terms_in_frame(frame_, ctx, fluid, out,
-                              [&](const StepContext& c, const FluidParticles& f, WallTerms& o) { fixed_wall_terms(c, f, o); });
+  for (std::size_t body = 0; body < markers_.size(); ++body)
+    common::wall_terms_in_body_frame(frame_, ctx, body, fluid, out,
+                                     [&](const StepContext& c, const FluidParticles& f, WallTerms& o) { fixed_wall_terms(c, f, o, body); });
 }
 
 }  // namespace wallbench::plugins

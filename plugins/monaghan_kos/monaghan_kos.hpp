@@ -66,6 +66,14 @@ Moving walls
     Evaluated in the container's frame (plugins/common/container_frame.hpp): the BPs move and turn
     with the wall, and the approach factor uses the relative normal velocity u⊥ = (v_i − v_b)·n
     (SPHysics 2D movingPaddle_2D.f and monaghanBC_2D.f, which recompute n and t after each move).
+    Wall bodies (a piston, gate or flap; plugin_api.hpp WallBody): one BP line per body on its
+    faces (`offset` behind them is into the solid), placed from the body's shape and carried with
+    it, as SPHysics moves a paddle's own BPs. Each body's BPs act with the fixed-wall law in that
+    body's frame (container_frame.hpp BodyFrame: ψ, ξ and u⊥ relative to that body), and the terms
+    of all bodies add. ε(z) of a body's BP takes z as for the container's: the BP's elevation above
+    the container's lowest point along −g at t = 0, against the same h0, fixed with the BP. A body's
+    corners are re-entrant seen from the fluid (a plate's are 270°); its corner BP carries the
+    bisector normal as any corner BP does. A, h0 and c0 are the scenario's, the same for every body.
 
 Usage
     | parameter    | meaning                                                                                                                                                                                                                                         | unit  | default     |
@@ -93,6 +101,7 @@ Reference
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "wallbench/plugins/common/wall_markers.hpp"
 #include "wallbench/plugin_api.hpp"
@@ -146,12 +155,15 @@ class MonaghanKos final : public BoundaryTreatment {
   double A_factor_, eps_u_factor_, eps_z_min_, h_swl_param_, offset_, spacing_, visc_wall_;
   Profile profile_;
   std::string profile_name_;
-  double h_swl_ = 0.0;         // resolved still-water level (m)
-  std::vector<double> eps_z_;  // ε(z) per BP (fixed wall: fixed)
-  common::WallMarkers markers_;
-  // The fixed-wall terms; a moving container runs them in its frame (common/container_frame.hpp).
-  void fixed_wall_terms(const StepContext& ctx, const FluidParticles& fluid, WallTerms& out);
-  mutable common::ContainerFrame frame_;  // a moving container's frame (common/container_frame.hpp)
+  double h_swl_ = 0.0;  // resolved still-water level (m)
+  // Per wall body (0: the container, then the scenario's bodies): its BP line in its own frame and
+  // ε(z) per BP (fixed with the BP).
+  std::vector<common::WallMarkers> markers_;
+  std::vector<std::vector<double>> eps_z_;
+  // The fixed-wall terms of one body's BPs; a moving body runs them in its frame
+  // (common/container_frame.hpp BodyFrame).
+  void fixed_wall_terms(const StepContext& ctx, const FluidParticles& fluid, WallTerms& out, std::size_t body);
+  common::BodyFrame frame_;  // a moving body's frame (common/container_frame.hpp)
 };
 
 }  // namespace wallbench::plugins

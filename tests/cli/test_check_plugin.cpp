@@ -47,9 +47,9 @@ TEST(CheckPlugin, ABundledPluginPassesEveryCheckAndTheReportHoldsEachFigure) {
   EXPECT_EQ(report.at("plugin"), "dynamic");
   EXPECT_EQ(report.at("passed"), true);
   EXPECT_EQ(report.at("complete"), true);
-  ASSERT_EQ(report.at("checks").size(), 12u) << report.dump(2);
+  ASSERT_EQ(report.at("checks").size(), 13u) << report.dump(2);
   for (const char* check : {"info", "hydrostatic", "impact_single", "impact_blob", "impact_corner", "energy_ledger", "standing_wave",
-                            "resume", "translating_tank", "accelerating_tank", "oscillating_tank", "rotating_tank"}) {
+                            "resume", "translating_tank", "accelerating_tank", "oscillating_tank", "rotating_tank", "piston_stroke"}) {
     const json* c = find_check(report, check);
     ASSERT_NE(c, nullptr) << check;
     EXPECT_EQ(c->at("passed"), true) << c->dump(2);

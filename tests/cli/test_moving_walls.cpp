@@ -38,6 +38,43 @@ TEST(MovingWallsCli, APluginWithoutAMovingWallFormIsRefusedUpFront) {
   EXPECT_EQ(read_json(dir / "out" / "summary.json").at("status"), "unsupported");
 }
 
+TEST(MovingWallsCli, APluginWithoutWallBodiesIsRefusedForAPiston) {
+  const auto dir = test::temp_dir("bodies_refused");
+  const auto r = test::run_command(test::wallbench_cli() + " run " + test::source_dir() + "/experiments/piston_stroke.json" +
+                                   " --boundary fault_throw --plugin-path " + (fs::path(WALLBENCH_FIXTURE_DIR) / "faulty").string() +
+                                   " --quiet --no-vtk --out " + (dir / "out").string() + " --set resolution.dx=0.04");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("/bodies"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("dynamic"), std::string::npos) << r.output;  // a plugin that does
+  EXPECT_EQ(read_json(dir / "out" / "summary.json").at("status"), "unsupported");
+}
+
+TEST(MovingWallsCli, APistonsSeriesHasItsLoadsAndPoseAndItsSummaryItsLargestLoads) {
+  const auto dir = test::temp_dir("bodies_series");
+  const auto r = test::run_command(test::wallbench_cli() + " run " + test::source_dir() + "/experiments/piston_stroke.json" +
+                                   " --boundary dynamic --threads 1 --quiet --no-vtk --out " + (dir / "out").string() +
+                                   " --set resolution.dx=0.02 time.end=0.4");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(dir / "out" / "series.csv");
+  std::string header, line, last;
+  std::getline(in, header);
+  const auto names = split(header);
+  for (const char* column : {"drive_work", "piston_fx", "piston_fy", "piston_moment", "piston_dx", "piston_dy", "piston_angle"})
+    EXPECT_NE(std::find(names.begin(), names.end(), column), names.end()) << column;
+  EXPECT_EQ(std::find(names.begin(), names.end(), "container_fx"), names.end());  // the container does not move
+  while (std::getline(in, line)) {
+    ASSERT_EQ(split(line).size(), names.size());
+    last = line;
+  }
+  // The piston's displacement at t = 0.4 s: U (t − T/2) after a smoothstep ramp of T = 0.2 s.
+  const auto cells = split(last);
+  const auto at = static_cast<std::size_t>(std::find(names.begin(), names.end(), "piston_dx") - names.begin());
+  EXPECT_NEAR(std::stod(cells[at]), 0.3 * (0.4 - 0.1), 1e-9);
+  const auto s = read_json(dir / "out" / "summary.json");
+  EXPECT_GT(s.at("/moving_walls/bodies/piston/fx_abs_max"_json_pointer).get<double>(), 0.0);
+  EXPECT_GT(s.at("/moving_walls/drive_work"_json_pointer).get<double>(), 0.0);  // the piston pushes the water
+}
+
 TEST(MovingWallsCli, AMovingTanksSeriesHasItsLoadsAndSurfaceProbesInWholeRows) {
   const auto dir = test::temp_dir("moving_series");
   const auto r = test::run_command(test::wallbench_cli() + " run " + test::source_dir() + "/experiments/accelerating_tank.json" +

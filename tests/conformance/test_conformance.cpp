@@ -200,6 +200,7 @@ TEST_P(Conformance, TranslatingTank) { expect_check(name(), "translating_tank");
 TEST_P(Conformance, AcceleratingTank) { expect_check(name(), "accelerating_tank"); }
 TEST_P(Conformance, OscillatingTank) { expect_check(name(), "oscillating_tank"); }
 TEST_P(Conformance, RotatingTank) { expect_check(name(), "rotating_tank"); }
+TEST_P(Conformance, PistonStroke) { expect_check(name(), "piston_stroke"); }
 
 // 6. ----------------------------------------------------------------------------------------------
 // The dam break (dx = 0.05) to 0.4 s, checkpointed at the first step past 0.2 s (the CLI's rule for

@@ -49,7 +49,7 @@ import json, sys
 r = json.load(open(sys.argv[1]))
 assert r["plugin"] == "scaffolded_wall" and r["passed"] is True and r["complete"] is True, r
 assert [c["check"] for c in r["checks"]] == ["info", "hydrostatic", "impact_single", "impact_blob", "impact_corner", "energy_ledger", "standing_wave", "resume",
-                                          "translating_tank", "accelerating_tank", "oscillating_tank", "rotating_tank"]
+                                          "translating_tank", "accelerating_tank", "oscillating_tank", "rotating_tank", "piston_stroke"]
 # The scaffold declares no moving-wall form: its moving-wall checks pass as refused up front.
 for c in r["checks"][8:]:
     assert any("refused up front" in n for n in c.get("notes", [])), c

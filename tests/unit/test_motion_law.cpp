@@ -254,6 +254,43 @@ TEST(SinusoidalTranslation, RatesAreTheDerivativesOfThePositionsWithAndWithoutRa
 
 // ---- sinusoidal_rotation ----
 
+TEST(Polynomial, TheGateLawItsDerivativesAndItsContinuationAtTheLastSpeed) {
+  // Sun, Le Touzé & Zhang (2019): y = 0.1463 t + 72.305 t² − 285.115 t³ for t < 0.1 s.
+  const double c1 = 0.1463, c2 = 72.305, c3 = -285.115, until = 0.1;
+  const RigidMotion m = motion(one_law({{"type", "polynomial"}, {"y", {c1, c2, c3}}, {"until", until}}));
+  for (double t : {0.02, 0.05, 0.08}) {
+    const BodyKinematics k = m.at(t);
+    EXPECT_NEAR(k.displacement.y, c1 * t + c2 * t * t + c3 * t * t * t, 1e-14);
+    EXPECT_NEAR(k.velocity.y, c1 + 2 * c2 * t + 3 * c3 * t * t, 1e-13);
+    EXPECT_NEAR(k.acceleration.y, 2 * c2 + 6 * c3 * t, 1e-12);
+    EXPECT_EQ(k.displacement.x, 0.0);
+    // |y'''| = 6|c3|, y'''' = 0.
+    expect_rates_match_differences(m, t, {6 * std::abs(c3), 0.0, 1.0});
+  }
+  // After `until`: the value and the velocity at 0.1 s continue, the acceleration is 0.
+  const double y1 = c1 * until + c2 * until * until + c3 * until * until * until, v1 = c1 + 2 * c2 * until + 3 * c3 * until * until;
+  const BodyKinematics k = m.at(0.3);
+  EXPECT_NEAR(k.displacement.y, y1 + v1 * 0.2, 1e-13);
+  EXPECT_NEAR(k.velocity.y, v1, 1e-13);
+  EXPECT_EQ(k.acceleration.y, 0.0);
+  EXPECT_GT(v1, 6.0);  // 6.05 m/s: the gate is still rising when the fit ends
+}
+
+TEST(Polynomial, NeedsCoefficientsAndUntil) {
+  const auto refused = [](const json& law, const std::string& path) {
+    try {
+      motion(one_law(law));
+      ADD_FAILURE() << "accepted " << law.dump();
+    } catch (const InputError& e) {
+      EXPECT_NE(e.where().find(path), std::string::npos) << e.what();
+    }
+  };
+  refused({{"type", "polynomial"}, {"until", 0.1}}, "/laws/0");
+  refused({{"type", "polynomial"}, {"y", {1.0}}}, "/laws/0/until");
+  refused({{"type", "polynomial"}, {"y", json::array()}, {"until", 0.1}}, "/laws/0/y");
+  refused({{"type", "polynomial"}, {"y", {1.0, "two"}}, {"until", 0.1}}, "/laws/0/y/1");
+}
+
 TEST(SinusoidalRotation, AngleInRadiansAboutThePivotWithItsDerivatives) {
   const double A = 12.0 * kPi / 180, P = 1.7, w = 2 * kPi / P;
   json spec = one_law({{"type", "sinusoidal_rotation"}, {"amplitude_deg", 12.0}, {"period", P}, {"phase_deg", -90.0}});

@@ -148,6 +148,14 @@ struct ForcedSloshingValidation {  // a tank displaced by A(1 − cos 2πt/P) (d
   double length = 0.0, depth = 0.0;      // 0: the container's extent in x; the fluid's area / length
   double from = 0.0;                     // the comparison starts here (s)
 };
+struct WavemakerValidation {  // a paddle's regular waves against linear theory (docs/metrics.md "Wavemaker")
+  bool enabled = false;
+  std::string type = "piston";        // "piston" or "flap" (hinged at the bed)
+  double stroke = 0.0, period = 1.0;  // S (m, full excursion at the still-water level), T (s)
+  double depth = 0.0;                 // h (m)
+  std::vector<std::string> probes;    // surface probes: the first two give the wavelength
+  double from = 0.0, to = 0.0;        // the window before reflections return (s)
+};
 struct HydrostaticValidation {  // the pressure field at rest (docs/metrics.md) and spurious velocity after settle_time
   bool enabled = false;
   double depth = 1.0, settle_time = 1.0, x_min = 0.0, x_max = 0.0;
@@ -192,6 +200,7 @@ struct Scenario {
   HydrostaticValidation hydrostatic;
   StandingWaveValidation standing_wave;
   std::vector<SurfaceProbe> surface_probes;
+  WavemakerValidation wavemaker;
   AcceleratingTankValidation accelerating_tank;
   ForcedSloshingValidation forced_sloshing;
   bool symmetric = false;                             // horizontal momentum must stay ~0

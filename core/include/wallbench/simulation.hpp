@@ -107,9 +107,8 @@ class Simulation {
   // particle it acts on (docs/metrics.md "Wall loads").
   void container_load(double& fx, double& fy, double& moment) const { body_load(0, fx, fy, moment); }
   // The same for wall body b (0: the container; b ≥ 1: Scenario::bodies[b − 1]), its moment about
-  // the body's pivot. Each fluid particle's wall force is the load of the body nearest to it (at
-  // its last evaluation): where two bodies are within one particle's reach its whole wall force
-  // goes to the nearer (docs/metrics.md "Wall loads").
+  // the body's pivot. Each fluid particle's wall force is booked to the wall within its reach; to
+  // two walls at a junction, split along their normals (docs/core.md "Wall bodies").
   void body_load(std::size_t b, double& fx, double& fy, double& moment) const;
   // The container's kinematics at the last evaluation (at rest for a fixed tank).
   const BodyKinematics& container_kinematics() const { return motion_.bodies.front().kinematics; }
@@ -156,7 +155,7 @@ class Simulation {
   // plugin reads, and the wall particles the core carries (plugin_api.hpp "Moving walls").
   void place_walls(double t);
   double drive_power() const;  // Σ_i m_i a_wall,i · v_wall(x_i) at the last evaluation, v_wall of i's body
-  // The body each fluid particle's wall force is booked to (load_body_), after an evaluation.
+  // The walls each fluid particle's wall force is booked to (load_share_), after an evaluation.
   void attribute_wall_forces();
   // Whether the point (world) lies inside a wall body's solid at the last placement; its depth.
   bool inside_body(geometry::Point2 p, double& depth) const;
@@ -213,10 +212,15 @@ class Simulation {
   // Wall bodies besides the container: each one's solid and polygon placed at the last placement
   // (index b − 1 for body b), and the body each fluid particle's wall force is booked to.
   std::vector<geometry::ContainerPtr> placed_bodies_, placed_polygons_;
-  std::vector<std::int32_t> load_body_;
-  std::vector<double> carried_;    // x, y, nx, ny of each carried wall particle at setup (body frame)
-  double drive_power_ = 0.0;       // at the last evaluation
-  double dt_first_ = 0.0;          // the first step's dt (of the settle, else of the run): the floor's reference
+  // The part (ax, ay) of a particle's wall acceleration booked to wall a; the rest to b (−1: none).
+  struct LoadShare {
+    std::int32_t a = 0, b = -1;
+    double ax = 0.0, ay = 0.0;
+  };
+  std::vector<LoadShare> load_share_;
+  std::vector<double> carried_;  // x, y, nx, ny of each carried wall particle at setup (body frame)
+  double drive_power_ = 0.0;     // at the last evaluation
+  double dt_first_ = 0.0;        // the first step's dt (of the settle, else of the run): the floor's reference
   double time_ = 0.0, dt_ = 0.0, lowest_ = 0.0;
   std::int64_t steps_ = 0;
 };

@@ -133,4 +133,103 @@ double time_step_in_frame(ContainerFrame& frame, const StepContext& ctx, const F
   return stage(frame.context(ctx), f);
 }
 
+// Any wall body's frame (API 4): the adapter above for body b of ctx.motion, bodies[0] the
+// container and bodies[1...] the scenario's bodies (plugin_api.hpp WallBody), with that body's
+// kinematics and its shape as the scenario wrote it (its pose at t = 0). The same transformation,
+//     x' = Rᵀ(x − c) + c₀,   v' = Rᵀ(v − v_b(x)),   a = R a',
+// so a fixed-wall law run there is evaluated on the position and velocity relative to that body,
+// and no fictitious force enters. A plugin that keeps one set of markers per body sums, over the
+// bodies, its fixed-wall stage against body b's markers in body b's frame. A body that does not
+// move passes through: the container with the context as it is (the same objects: results stay
+// bit-identical to ContainerFrame's and to a fixed wall's), a body with its shape as the context's
+// container. A body index the context does not hold (a test's context without motion: the
+// container alone) is at rest.
+class BodyFrame {
+ public:
+  static const BodyKinematics& kinematics(const StepContext& ctx, std::size_t b) {
+    static const BodyKinematics at_rest;
+    if (b == 0) return ctx.container_kinematics();
+    return ctx.motion && b < ctx.motion->bodies.size() ? ctx.motion->bodies[b].kinematics : at_rest;
+  }
+  // Body b's shape in its own frame (the container: ctx.container without motion).
+  static const geometry::Container& shape(const StepContext& ctx, std::size_t b) {
+    if (ctx.motion && b < ctx.motion->bodies.size()) return *ctx.motion->bodies[b].shape;
+    return ctx.container;
+  }
+  // Whether body b is moving at ctx.time (the stage must then run in its frame).
+  static bool needed(const StepContext& ctx, std::size_t b) { return kinematics(ctx, b).moving; }
+
+  // Takes `world` into body b's frame; returns the copy (kept until the next call).
+  const FluidParticles& enter(const StepContext& ctx, std::size_t b, const FluidParticles& world) {
+    to_body_frame(kinematics(ctx, b), world, frame_);
+    return frame_;
+  }
+
+  // ctx in body b's frame: its shape as the context's container, gravity in its axes, no motion
+  // (the body is at rest there). A moving body's has no fluid grid (the core's grid is on the world
+  // positions; the plugins that use this adapter keep their own); a fixed one keeps ctx's. The
+  // container at rest: ctx itself.
+  StepContext context(const StepContext& ctx, std::size_t b) {
+    const BodyKinematics& k = kinematics(ctx, b);
+    if (!k.moving) {
+      if (b == 0) return ctx;
+      return StepContext{shape(ctx, b), ctx.physics, ctx.time, ctx.dt, ctx.step, ctx.fluid_grid, nullptr};
+    }
+    physics_ = ctx.physics;
+    const geometry::Point2 g = k.unrotate({ctx.physics.gx, ctx.physics.gy});
+    physics_.gx = g.x;
+    physics_.gy = g.y;
+    return StepContext{shape(ctx, b), physics_, ctx.time, ctx.dt, ctx.step, nullptr, nullptr};
+  }
+
+  // Zeroed terms for n fluid particles, for a stage run in a frame (kept until the next call).
+  WallTerms& terms(std::size_t n) {
+    terms_.resize_and_zero(n);
+    return terms_;
+  }
+  // Terms a stage produced in body b's frame (frame axes) added to `out` in world axes.
+  static void add_terms_to_world(const StepContext& ctx, std::size_t b, const WallTerms& in_frame, WallTerms& out) {
+    const BodyKinematics& k = kinematics(ctx, b);
+    for (std::size_t i = 0; i < out.ax.size(); ++i) {
+      const geometry::Point2 a = k.rotate({in_frame.ax[i], in_frame.ay[i]});
+      out.ax[i] += a.x;
+      out.ay[i] += a.y;
+    }
+    for (std::size_t i = 0; i < out.drho.size(); ++i) out.drho[i] += in_frame.drho[i];
+  }
+
+ private:
+  FluidParticles frame_;
+  Physics physics_;
+  WallTerms terms_;
+};
+
+// stage(const StepContext&, const FluidParticles&, WallTerms&) for body b: run in its frame when it
+// moves, its accelerations added to `out` in world axes; otherwise on `out` directly.
+template <class Stage>
+void wall_terms_in_body_frame(BodyFrame& frame, const StepContext& ctx, std::size_t b, const FluidParticles& fluid, WallTerms& out,
+                              Stage&& stage) {
+  if (!BodyFrame::needed(ctx, b)) {
+    if (b == 0) return stage(ctx, fluid, out);
+    return stage(frame.context(ctx, b), fluid, out);
+  }
+  const FluidParticles& f = frame.enter(ctx, b, fluid);
+  WallTerms& t = frame.terms(fluid.size());
+  stage(frame.context(ctx, b), f, t);
+  BodyFrame::add_terms_to_world(ctx, b, t, out);
+}
+// stage(const StepContext&, const FluidParticles&) for body b, in its frame when it moves: a figure
+// of the relative motion (a bound on the step, or per-particle figures in the fluid's order, which
+// the frame keeps); returns what stage returns.
+template <class Stage>
+auto in_body_frame(BodyFrame& frame, const StepContext& ctx, std::size_t b, const FluidParticles& fluid, Stage&& stage)
+    -> decltype(stage(ctx, fluid)) {
+  if (!BodyFrame::needed(ctx, b)) {
+    if (b == 0) return stage(ctx, fluid);
+    return stage(frame.context(ctx, b), fluid);
+  }
+  const FluidParticles& f = frame.enter(ctx, b, fluid);
+  return stage(frame.context(ctx, b), f);
+}
+
 }  // namespace wallbench::plugins::common

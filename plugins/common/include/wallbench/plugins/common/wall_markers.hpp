@@ -8,6 +8,9 @@
 //                    NeighbourGrid over the markers built once at set-up.
 //   gather_wall_terms  the per-fluid-particle gather loop (OpenMP, no scatter) that calls a
 //                    plugin's inline force law for every marker within reach.
+//   publish_bodies   one WallMarkers per wall body (the container and the scenario's bodies,
+//                    plugin_api.hpp WallBody; a body's shape is a solid view, so the same
+//                    placement puts its line on its faces) into the output, each with its body.
 //
 // The normals and tangents come from geometry/ (sample_by_arc_length): at a sharp corner the sample
 // normal is the average of the two segment normals, i.e. the bisector — the same corner rule as
@@ -40,13 +43,20 @@ struct WallMarkers {
   // the wall, as Container::offset; 0: on the curve; < 0: inside), sampled at arc-length spacing
   // <= `spacing` (m). `reach` is the largest marker–fluid distance the force law uses.
   void place(const geometry::Container& container, const Physics& ph, double offset, double spacing, double search_reach) {
-    const auto moved = offset != 0.0 ? container.offset(offset) : nullptr;
-    const geometry::Container& line = moved ? *moved : container;
+    place(container, ph, offset, spacing, search_reach, container);
+  }
+  // The same line on `wall` (a container, or a wall body's shape: plugin_api.hpp WallBody), with
+  // `elevation` measured from the lowest point of `datum` along −g (a body's markers: from the
+  // container's, so that the elevation of a point is one thing whichever wall it is on).
+  void place(const geometry::Container& wall, const Physics& ph, double offset, double spacing, double search_reach,
+             const geometry::Container& datum) {
+    const auto moved = offset != 0.0 ? wall.offset(offset) : nullptr;
+    const geometry::Container& line = moved ? *moved : wall;
     const auto samples = line.sample_by_arc_length(spacing);
     const geometry::Point2 g{ph.gx, ph.gy};
     const double gmag = g.norm();
     const geometry::Point2 up = gmag > 0 ? g * (-1.0 / gmag) : geometry::Point2{0.0, 1.0};
-    const double lowest = container.lowest_height(g);
+    const double lowest = datum.lowest_height(g);
     const std::size_t n = samples.size();
     x.resize(n);
     y.resize(n);
@@ -90,12 +100,30 @@ struct WallMarkers {
       wall.push_back(x[b], y[b], 0.0, 0.0, ph.eos.rho0, 0.0, ph.eos.c0, marker_mass, nx[b], ny[b], 0, -1);
   }
 
+  // Appends the markers to the core's wall particles as body `body`'s (the core carries them with
+  // it), for output only; the flags are publish_bodies'.
+  void append_to(WallParticles& wall, const Physics& ph, double marker_mass, std::int32_t body) const {
+    for (std::size_t b = 0; b < size(); ++b)
+      wall.push_back(x[b], y[b], 0.0, 0.0, ph.eos.rho0, 0.0, ph.eos.c0, marker_mass, nx[b], ny[b], 0, -1, body);
+  }
+
   // f(b, dx, dy, r2) for every marker b within `reach` of (px, py); dx = px − x_b.
   template <class F>
   void for_each_near(double px, double py, F&& f) const {
     grid.for_each_neighbour(px, py, x.data(), y.data(), reach, std::forward<F>(f));
   }
 };
+
+// One marker set per wall body (index = the body's: 0 the container, plugin_api.hpp WallBody) into
+// the core's wall particles, for output only, each marker with its body so that the core carries
+// it. With the container alone: exactly WallMarkers::publish.
+inline void publish_bodies(const std::vector<WallMarkers>& bodies, WallParticles& wall, const Physics& ph, double marker_mass) {
+  wall.clear();
+  wall.joins_sums = false;
+  wall.wants_density_rate = false;
+  wall.positions_change = false;
+  for (std::size_t k = 0; k < bodies.size(); ++k) bodies[k].append_to(wall, ph, marker_mass, static_cast<std::int32_t>(k));
+}
 
 // For every fluid particle i (OpenMP over i, gather only), calls
 //     law(i, b, dx, dy, r2, ax, ay)
