@@ -25,7 +25,8 @@ Moving walls
     The boundary particles are carried with the body by the core (plugin API 4); their velocity v_b
     enters the continuity of fluid and wall, dρ_b/dt = Σ m_f (v_b − v_f)·∇_b W_bf, and the viscous
     term through v_i − v_b: the moving-wall form of DBC (Crespo et al. 2007; DualSPHysics
-    JSphCpu.cpp, MoveLinBound/MoveMatBound).
+    JSphCpu.cpp, MoveLinBound/MoveMatBound). A wall body (piston, gate, flap) gets the same layers
+    inside its solid, tagged with its body, and is carried the same way.
 
 Usage
     | parameter     | meaning                                                                        | unit | default |
