@@ -85,8 +85,11 @@ WaveFit fit_wave(const std::vector<double>& t, const std::vector<double>& eta, d
     if (!(ts[k] > ts[k - 1])) return refuse(out, format("times are not strictly increasing at t = %g (after %g)", ts[k], ts[k - 1]));
   const double period = 2.0 * M_PI / omega;
   out.periods = (ts.back() - ts.front()) / period;
-  // A relative slack of 1e-9 for a window of exactly 2 periods whose end times carry round-off.
-  if (out.periods < kMinPeriods * (1.0 - 1e-9))
+  // The window's span is known to within one sample interval (a record sampled every few steps has
+  // its first and last samples up to an interval inside the window's ends): a window of exactly
+  // two periods passes.
+  const double interval = ts.size() > 1 ? (ts.back() - ts.front()) / static_cast<double>(ts.size() - 1) / period : 0.0;
+  if (out.periods + interval < kMinPeriods * (1.0 - 1e-9))
     return refuse(out, format("the samples span %.3g periods, fewer than %.0f", out.periods, kMinPeriods));
   if (static_cast<double>(ts.size()) < kMinSamplesPerPeriod * out.periods)
     return refuse(out,

@@ -16,7 +16,7 @@ namespace {
 
 class SolidBody final : public Container {
  public:
-  explicit SolidBody(std::shared_ptr<const Container> polygon) : polygon_(std::move(polygon)) {
+  SolidBody(std::shared_ptr<const Container> polygon, std::string where) : polygon_(std::move(polygon)), where_(std::move(where)) {
     const auto& v = polygon_->vertices();
     vertices_.assign(v.rbegin(), v.rend());
   }
@@ -40,11 +40,13 @@ class SolidBody final : public Container {
   // thin body meet.
   std::shared_ptr<const Container> offset(double d) const override {
     try {
-      return solid(polygon_->offset(-d));
-    } catch (const InputError& e) {
-      throw InputError("Container::offset(" + std::to_string(d) + ") of a solid body",
-                       "the body is too thin for a wall layer " + std::to_string(d) + " m behind its surface (" + e.what() + ")",
-                       "make the body at least twice as thick as its deepest layer of wall particles");
+      return solid(polygon_->offset(-d), where_);
+    } catch (const InputError&) {
+      throw InputError(where_,
+                       "the wall body is too thin for a layer of wall particles " + std::to_string(d) +
+                           " m behind its surface (its faces meet within twice that depth)",
+                       "make the body at least twice as thick as the treatment's deepest layer (e.g. 6 dx for three layers at 0.5, "
+                       "1.5, 2.5 dx)");
     }
   }
   const std::vector<Point2>& vertices() const override { return vertices_; }
@@ -83,13 +85,14 @@ class SolidBody final : public Container {
     return s;
   }
   std::shared_ptr<const Container> polygon_;
+  std::string where_;  // the body's JSON path, for messages
   std::vector<Point2> vertices_;
 };
 
 }  // namespace
 
-std::shared_ptr<const Container> Container::solid(std::shared_ptr<const Container> polygon) {
-  return std::make_shared<SolidBody>(std::move(polygon));
+std::shared_ptr<const Container> Container::solid(std::shared_ptr<const Container> polygon, const std::string& where) {
+  return std::make_shared<SolidBody>(std::move(polygon), where);
 }
 
 std::shared_ptr<const Container> Container::solid_from_json(const nlohmann::json& spec, const std::string& where) {
@@ -118,11 +121,11 @@ std::shared_ptr<const Container> Container::solid_from_json(const nlohmann::json
     // The rectangle whose centre line runs from `from` to `to`, half the thickness each side.
     const Point2 n = Point2{-(b - a).y, (b - a).x} * (0.5 * t / len);
     auto body = detail::build_polygon({a - n, b - n, b + n, a + n}, {0, 0}, 0.0, where);
-    return solid(std::move(body));
+    return solid(std::move(body), where);
   }
   if (spec.is_object() && spec.value("type", std::string()) == "catenary_well")
     throw InputError(where + "/type", "a wall body cannot be a catenary well", "use \"box\", \"polygon\" or \"plate\"");
-  return solid(from_json(spec, where));
+  return solid(from_json(spec, where), where);
 }
 
 }  // namespace wallbench::geometry

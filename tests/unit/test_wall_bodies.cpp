@@ -120,6 +120,7 @@ TEST(SolidBody, AnOffsetBehindTheWallGoesIntoTheSolidAndAThinBodyIsRefused) {
     FAIL() << "an offset through a thin body was accepted";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("too thin"), std::string::npos) << e.what();
+    EXPECT_EQ(e.where(), "case.json: /bodies/0/shape");  // the body is named
   }
 }
 

@@ -41,7 +41,8 @@ struct WaveFit {
 // both t and η finite (a probe that found no surface gives NaN; it is skipped), at the known
 // forcing frequency ω (rad/s). ok = false, with a reason, when t and eta differ in length, ω is not
 // positive and finite, the window is empty, the times in it are not strictly increasing, the
-// samples span fewer than 2 periods, or there are fewer than 4 samples per period on average
+// samples span fewer than 2 periods (less one sample interval: the window's ends fall between
+// samples), or there are fewer than 4 samples per period on average
 // (twice the Nyquist rate). The window should exclude the paddle's ramp-up and the time after the
 // first reflection from the far end reaches the probe: the fit assumes a steady wave.
 // The crest-to-trough figure is the zero-up-crossing definition as it stands: it counts every

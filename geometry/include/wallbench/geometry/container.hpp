@@ -79,8 +79,9 @@ class Container {
   // the fluid side, signed_distance() > 0 there, normals point out of the solid into the fluid, the
   // curve is walked clockwise round the solid, and offset(d > 0) moves behind the wall, into the
   // solid (refused once a thin body's faces meet). Corners are measured through the fluid (a box
-  // body's corners are 270°, re-entrant); area() is the solid's.
-  static std::shared_ptr<const Container> solid(std::shared_ptr<const Container> polygon);
+  // body's corners are 270°, re-entrant); area() is the solid's. `where` names the body in
+  // messages (its JSON path).
+  static std::shared_ptr<const Container> solid(std::shared_ptr<const Container> polygon, const std::string& where = "a solid body");
   // Reads a wall body's "shape" (docs/scenario.md "Wall bodies"): a "box" or "polygon" as for a
   // container, or a "plate" {"from": [x, y], "to": [x, y], "thickness": t} (the rectangle about the
   // segment); returned as a solid view. Throws InputError naming where + "/key".
