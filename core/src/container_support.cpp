@@ -47,13 +47,22 @@ void check_container_support(const LoadedPlugin& plugin, const geometry::Contain
           ", or change the container (`wallbench plugins` lists what each plugin supports)");
 }
 
+namespace {
+// The plugins among `candidates` that declare a feature, as a list for a message.
+template <class Declares>
+std::string plugins_that(const std::vector<std::shared_ptr<LoadedPlugin>>& candidates, Declares&& declares) {
+  std::string names;
+  for (const auto& other : candidates)
+    if (declares(other->info().moving_walls)) names += (names.empty() ? "" : ", ") + other->info().name;
+  return names;
+}
+}  // namespace
+
 void check_moving_wall_support(const LoadedPlugin& plugin, const std::string& where,
                                const std::vector<std::shared_ptr<LoadedPlugin>>& candidates) {
   const MovingWallSupport& support = plugin.info().moving_walls;
   if (support.supported) return;
-  std::string alternatives;
-  for (const auto& other : candidates)
-    if (other->info().moving_walls.supported) alternatives += (alternatives.empty() ? "" : ", ") + other->info().name;
+  const std::string alternatives = plugins_that(candidates, [](const MovingWallSupport& s) { return s.supported; });
   throw UnsupportedContainer(
       where,
       "plugin '" + plugin.info().name + "' does not support moving walls" +
@@ -66,9 +75,7 @@ void check_wall_body_support(const LoadedPlugin& plugin, const std::string& wher
                              const std::vector<std::shared_ptr<LoadedPlugin>>& candidates) {
   const MovingWallSupport& support = plugin.info().moving_walls;
   if (support.bodies) return;
-  std::string alternatives;
-  for (const auto& other : candidates)
-    if (other->info().moving_walls.bodies) alternatives += (alternatives.empty() ? "" : ", ") + other->info().name;
+  const std::string alternatives = plugins_that(candidates, [](const MovingWallSupport& s) { return s.bodies; });
   throw UnsupportedContainer(
       where,
       "plugin '" + plugin.info().name + "' does not support wall bodies besides the container" +

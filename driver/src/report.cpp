@@ -276,26 +276,17 @@ void add_present(std::vector<Column>& cols, const std::vector<nlohmann::json>& r
     if (any_row_has(rows, c)) cols.push_back(c);
 }
 
-// The wall bodies any row has (summary.json moving_walls.bodies).
-std::set<std::string> body_names(const std::vector<nlohmann::json>& rows) {
-  std::set<std::string> bodies;
+// The keys of the object at `pointer` in any row (the pressure probes, the wall bodies).
+std::set<std::string> keys_in_any_row(const std::vector<nlohmann::json>& rows, const std::string& pointer) {
+  std::set<std::string> keys;
   for (const auto& r : rows) {
-    const auto* b = find_value(r, "/moving_walls/bodies");
-    if (b && b->is_object())
-      for (auto it = b->begin(); it != b->end(); ++it) bodies.insert(it.key());
+    const auto* o = find_value(r, pointer);
+    if (o && o->is_object())
+      for (auto it = o->begin(); it != o->end(); ++it) keys.insert(it.key());
   }
-  return bodies;
+  return keys;
 }
-
-std::set<std::string> probe_names(const std::vector<nlohmann::json>& rows) {
-  std::set<std::string> probes;
-  for (const auto& r : rows) {
-    const auto* p = find_value(r, "/validation/probes");
-    if (p && p->is_object())
-      for (auto it = p->begin(); it != p->end(); ++it) probes.insert(it.key());
-  }
-  return probes;
-}
+std::set<std::string> probe_names(const std::vector<nlohmann::json>& rows) { return keys_in_any_row(rows, "/validation/probes"); }
 
 // The columns of the comparison table, in order. The figures that not every summary has (newer
 // penetration and energy figures, validation, momentum, the plugin's own facts) appear only when
@@ -341,7 +332,7 @@ std::vector<Column> comparison_columns(const std::vector<nlohmann::json>& rows, 
                "wavemaker_H_rel_error",
                "wavemaker_H_second_over_first",
                "wavemaker_wavelength_rel_error"});
-  for (const auto& name : body_names(rows)) {
+  for (const auto& name : keys_in_any_row(rows, "/moving_walls/bodies")) {
     const Column c{"body_" + name + "_fx_abs_max", name + " |Fx| max", "/moving_walls/bodies/" + name + "/fx_abs_max", Kind::Rel,
                    "the largest |horizontal force| of the fluid on wall body " + name + " (N per m; docs/metrics.md \"Wall loads\")"};
     if (any_row_has(rows, c)) cols.push_back(c);

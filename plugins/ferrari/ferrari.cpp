@@ -204,50 +204,6 @@ void Ferrari::fixed_wall_terms(const StepContext& ctx, const FluidParticles& flu
   ctx.physics.kernel.visit([&](const auto& kernel) { terms(kernel, ctx.physics, markers_.front(), fluid, out); });
 }
 
-// A wall body's terms: on the fluid as it is when the body stands still, otherwise in the body's
-// frame on relative positions and velocities (as common/container_frame.hpp runs the container's),
-// the accelerations turned back into world axes.
-void Ferrari::body_terms(const StepContext& ctx, std::size_t body, const FluidParticles& fluid, WallTerms& out) {
-  const BodyKinematics& k = ctx.motion->bodies[body].kinematics;
-  const Markers& m = markers_[body];
-  if (!k.moving) {
-    ctx.physics.kernel.visit([&](const auto& kernel) { terms(kernel, ctx.physics, m, fluid, out); });
-    return;
-  }
-  to_body_frame(k, fluid, body_frame_);
-  body_out_.resize_and_zero(fluid.size());
-  ctx.physics.kernel.visit([&](const auto& kernel) { terms(kernel, ctx.physics, m, body_frame_, body_out_); });
-  for (std::size_t i = 0; i < fluid.size(); ++i) {
-    const geometry::Point2 a = k.rotate({body_out_.ax[i], body_out_.ay[i]});
-    out.ax[i] += a.x;
-    out.ay[i] += a.y;
-    out.drho[i] += body_out_.drho[i];
-  }
-}
-
-// A wall body's run-away return (run_away = reflect), in its frame when it moves: the particles
-// it returned go back to the world, the others are left as they were.
-void Ferrari::body_constrain(const StepContext& ctx, std::size_t body, FluidParticles& fluid) {
-  const WallBody& w = ctx.motion->bodies[body];
-  common::RunAwayReflection& r = body_run_away_[body - 1];
-  if (!w.kinematics.moving) return r.apply(*w.shape, fluid);
-  const BodyKinematics& k = w.kinematics;
-  to_body_frame(k, fluid, body_frame_);
-  const FluidParticles before = body_frame_;
-  r.apply(*w.shape, body_frame_);
-  for (std::size_t i = 0; i < fluid.size(); ++i) {
-    if (body_frame_.x[i] == before.x[i] && body_frame_.y[i] == before.y[i] && body_frame_.vx[i] == before.vx[i] &&
-        body_frame_.vy[i] == before.vy[i])
-      continue;
-    const geometry::Point2 x = k.to_world({body_frame_.x[i], body_frame_.y[i]});
-    const geometry::Point2 v = k.rotate({body_frame_.vx[i], body_frame_.vy[i]}) + k.velocity_at(x);
-    fluid.x[i] = x.x;
-    fluid.y[i] = x.y;
-    fluid.vx[i] = v.x;
-    fluid.vy[i] = v.y;
-  }
-}
-
 void Ferrari::fixed_wall_constrain(const StepContext& ctx, FluidParticles& fluid) { run_away_.apply(ctx.container, fluid); }
 
 nlohmann::json Ferrari::save_state() const {
@@ -282,13 +238,20 @@ nlohmann::json Ferrari::run_summary() const {
 void Ferrari::add_wall_terms(const StepContext& ctx, const FluidParticles& fluid, WallParticles&, WallTerms& out) {
   common::wall_terms_in_frame(frame_, ctx, fluid, out,
                               [&](const StepContext& c, const FluidParticles& f, WallTerms& o) { fixed_wall_terms(c, f, o); });
+  // Each wall body's in its own frame when it moves (relative positions and velocities).
   if (ctx.motion)
-    for (std::size_t b = 1; b < markers_.size() && b < ctx.motion->bodies.size(); ++b) body_terms(ctx, b, fluid, out);
+    for (std::size_t b = 1; b < markers_.size() && b < ctx.motion->bodies.size(); ++b)
+      common::wall_terms_in_body_frame(body_frame_, ctx, b, fluid, out, [&](const StepContext& c, const FluidParticles& f, WallTerms& o) {
+        c.physics.kernel.visit([&](const auto& kernel) { terms(kernel, c.physics, markers_[b], f, o); });
+      });
 }
 void Ferrari::constrain(const StepContext& ctx, FluidParticles& fluid) {
   common::constraint_in_frame(frame_, ctx, fluid, [&](const StepContext& c, FluidParticles& f) { fixed_wall_constrain(c, f); });
+  // Each wall body's run-away return (run_away = reflect) in its frame when it moves.
   if (ctx.motion)
-    for (std::size_t b = 1; b < markers_.size() && b < ctx.motion->bodies.size(); ++b) body_constrain(ctx, b, fluid);
+    for (std::size_t b = 1; b < markers_.size() && b < ctx.motion->bodies.size(); ++b)
+      common::constraint_in_body_frame(body_frame_, ctx, b, fluid,
+                                       [&](const StepContext& c, FluidParticles& f) { body_run_away_[b - 1].apply(c.container, f); });
 }
 
 }  // namespace wallbench::plugins

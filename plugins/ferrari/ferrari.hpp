@@ -169,12 +169,9 @@ class Ferrari final : public BoundaryTreatment {
   void fixed_wall_constrain(const StepContext& ctx, FluidParticles& fluid);
   mutable common::ContainerFrame frame_;  // a moving container's frame (common/container_frame.hpp)
   // Wall bodies (API 4): each one's terms and run-away return in its own frame.
-  void body_terms(const StepContext& ctx, std::size_t body, const FluidParticles& fluid, WallTerms& out);
-  void body_constrain(const StepContext& ctx, std::size_t body, FluidParticles& fluid);
   std::vector<common::RunAwayReflection> body_run_away_;  // [b − 1] for body b
   std::vector<std::string> body_names_;
-  FluidParticles body_frame_;
-  WallTerms body_out_;
+  common::BodyFrame body_frame_;
 };
 
 }  // namespace wallbench::plugins

@@ -81,42 +81,24 @@ void LennardJones::fixed_wall_stiffness(const FluidParticles& fluid, std::size_t
 }
 
 nlohmann::json LennardJones::run_summary() const {
-  std::size_t count = 0;
-  double spacing = 0.0;
-  for (const auto& m : markers_) {
-    count += m.size();
-    spacing = std::max(spacing, m.max_spacing());
-  }
-  nlohmann::json s = {{"boundary_particles", count},
-                      {"D_used", D_},
-                      {"r0_used", r0_},
-                      {"p1", p1_},
-                      {"p2", p2_},
-                      {"max_bp_spacing", spacing},
-                      {"max_omega_dt_before_bound", max_omega_dt_}};
-  if (markers_.size() > 1) {
-    s["boundary_particles_per_body"] = nlohmann::json::array();
-    for (const auto& m : markers_) s["boundary_particles_per_body"].push_back(m.size());
-  }
+  nlohmann::json s = {{"D_used", D_}, {"r0_used", r0_}, {"p1", p1_}, {"p2", p2_}, {"max_omega_dt_before_bound", max_omega_dt_}};
+  common::summarise_markers(markers_, s);
   return s;
 }
 
 // The fixed-wall force of each body's boundary particles, in that body's frame (relative position).
 void LennardJones::add_wall_terms(const StepContext& ctx, const FluidParticles& fluid, WallParticles&, WallTerms& out) {
-  for (std::size_t body = 0; body < markers_.size(); ++body)
-    common::wall_terms_in_body_frame(frame_, ctx, body, fluid, out,
-                                     [&](const StepContext& c, const FluidParticles& f, WallTerms& o) { fixed_wall_terms(c, f, o, body); });
+  common::wall_terms_over_bodies(
+      frame_, ctx, markers_.size(), fluid, out,
+      [&](const StepContext& c, const FluidParticles& f, WallTerms& o, std::size_t body) { fixed_wall_terms(c, f, o, body); });
 }
 // ω_a² summed over every body's boundary particles, each body's share in its frame (k(r) is a scalar
 // of the relative position, so the shares add); the bound from its largest value.
 double LennardJones::max_time_step(const StepContext& ctx, const FluidParticles& fluid) const {
   if (!(dt_factor_ > 0.0)) return std::numeric_limits<double>::infinity();
-  w2_.assign(fluid.size(), 0.0);
-  for (std::size_t body = 0; body < markers_.size(); ++body)
-    common::in_body_frame(frame_, ctx, body, fluid,
-                          [&](const StepContext&, const FluidParticles& f) { fixed_wall_stiffness(f, body, w2_.data()); });
-  double w2max = 0.0;
-  for (const double w2 : w2_) w2max = std::max(w2max, w2);
+  const double w2max = common::largest_sum_over_bodies(
+      frame_, ctx, markers_.size(), fluid, w2_,
+      [&](const StepContext&, const FluidParticles& f, std::size_t body, double* w2) { fixed_wall_stiffness(f, body, w2); });
   // Diagnostic: the largest ω·dt the other criteria would have taken (ctx.dt = the core's choice so far).
   max_omega_dt_ = std::max(max_omega_dt_, std::sqrt(w2max) * ctx.dt);
   return w2max > 0.0 ? dt_factor_ / std::sqrt(w2max) : std::numeric_limits<double>::infinity();

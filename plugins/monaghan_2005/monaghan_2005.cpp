@@ -162,42 +162,28 @@ void Monaghan2005::fixed_wall_stiffness(const StepContext& ctx, const FluidParti
 }
 
 nlohmann::json Monaghan2005::run_summary() const {
-  std::size_t count = 0;
-  double spacing = 0.0;
-  for (const auto& m : markers_) {
-    count += m.size();
-    spacing = std::max(spacing, m.max_spacing());
-  }
-  nlohmann::json s = {{"boundary_particles", count},
-                      {"beta_factor", beta_factor_},
+  nlohmann::json s = {{"beta_factor", beta_factor_},
                       {"mass_ratio", mass_ratio_},
-                      {"max_bp_spacing", spacing},
                       {"reentrant_corner_bps", reentrant_count_},
                       {"dt_stiffness_factor", dt_factor_},
                       {"max_omega_dt_before_bound", max_omega_dt_}};
-  if (markers_.size() > 1) {
-    s["boundary_particles_per_body"] = nlohmann::json::array();
-    for (const auto& m : markers_) s["boundary_particles_per_body"].push_back(m.size());
-  }
+  common::summarise_markers(markers_, s);
   return s;
 }
 
 // The fixed-wall terms of each body's boundary particles, in that body's frame (relative position).
 void Monaghan2005::add_wall_terms(const StepContext& ctx, const FluidParticles& fluid, WallParticles&, WallTerms& out) {
-  for (std::size_t body = 0; body < markers_.size(); ++body)
-    common::wall_terms_in_body_frame(frame_, ctx, body, fluid, out,
-                                     [&](const StepContext& c, const FluidParticles& f, WallTerms& o) { fixed_wall_terms(c, f, o, body); });
+  common::wall_terms_over_bodies(
+      frame_, ctx, markers_.size(), fluid, out,
+      [&](const StepContext& c, const FluidParticles& f, WallTerms& o, std::size_t body) { fixed_wall_terms(c, f, o, body); });
 }
 // ω_a² summed over every body's boundary particles, each body's share in its frame (ω is a scalar
 // of the relative position, so the shares add); the bound from its largest value.
 double Monaghan2005::max_time_step(const StepContext& ctx, const FluidParticles& fluid) const {
   if (!(dt_factor_ > 0.0)) return std::numeric_limits<double>::infinity();
-  w2_.assign(fluid.size(), 0.0);
-  for (std::size_t body = 0; body < markers_.size(); ++body)
-    common::in_body_frame(frame_, ctx, body, fluid,
-                          [&](const StepContext& c, const FluidParticles& f) { fixed_wall_stiffness(c, f, body, w2_.data()); });
-  double w2max = 0.0;
-  for (const double w2 : w2_) w2max = std::max(w2max, w2);
+  const double w2max = common::largest_sum_over_bodies(
+      frame_, ctx, markers_.size(), fluid, w2_,
+      [&](const StepContext& c, const FluidParticles& f, std::size_t body, double* w2) { fixed_wall_stiffness(c, f, body, w2); });
   // Diagnostic: the largest ω·dt the core's own criteria would have taken (ctx.dt = its choice so far).
   max_omega_dt_ = std::max(max_omega_dt_, std::sqrt(w2max) * ctx.dt);
   return w2max > 0.0 ? dt_factor_ / std::sqrt(w2max) : std::numeric_limits<double>::infinity();

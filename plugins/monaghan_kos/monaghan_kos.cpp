@@ -106,30 +106,19 @@ void MonaghanKos::fixed_wall_terms(const StepContext& ctx, const FluidParticles&
 }
 
 nlohmann::json MonaghanKos::run_summary() const {
-  std::size_t count = 0;
-  double spacing = 0.0;
-  for (const auto& m : markers_) {
-    count += m.size();
-    spacing = std::max(spacing, m.max_spacing());
-  }
-  nlohmann::json s = {{"boundary_particles", count},
-                      {"p_profile", profile_name_},
+  nlohmann::json s = {{"p_profile", profile_name_},
                       {"h_swl_used", h_swl_},
                       {"eps_u_factor", eps_u_factor_},
-                      {"max_bp_spacing", spacing},
                       {"note", "no force for psi <= 0 (as published): a particle that reaches the BP line is not pushed back"}};
-  if (markers_.size() > 1) {
-    s["boundary_particles_per_body"] = nlohmann::json::array();
-    for (const auto& m : markers_) s["boundary_particles_per_body"].push_back(m.size());
-  }
+  common::summarise_markers(markers_, s);
   return s;
 }
 
 // The fixed-wall terms of each body's BPs, in that body's frame (relative position and velocity).
 void MonaghanKos::add_wall_terms(const StepContext& ctx, const FluidParticles& fluid, WallParticles&, WallTerms& out) {
-  for (std::size_t body = 0; body < markers_.size(); ++body)
-    common::wall_terms_in_body_frame(frame_, ctx, body, fluid, out,
-                                     [&](const StepContext& c, const FluidParticles& f, WallTerms& o) { fixed_wall_terms(c, f, o, body); });
+  common::wall_terms_over_bodies(
+      frame_, ctx, markers_.size(), fluid, out,
+      [&](const StepContext& c, const FluidParticles& f, WallTerms& o, std::size_t body) { fixed_wall_terms(c, f, o, body); });
 }
 
 }  // namespace wallbench::plugins

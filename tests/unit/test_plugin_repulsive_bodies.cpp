@@ -25,21 +25,6 @@ namespace {
 
 const char* const kPlugins[] = {"monaghan_kos", "monaghan_2005", "lennard_jones"};
 
-FluidParticles one_particle(const Physics& ph, Point2 p, Point2 v) {
-  FluidParticles f;
-  f.resize(1);
-  f.x[0] = p.x;
-  f.y[0] = p.y;
-  f.vx[0] = v.x;
-  f.vy[0] = v.y;
-  f.rho[0] = ph.eos.rho0;
-  f.p[0] = 0.0;
-  f.c[0] = ph.eos.c0;
-  f.mass[0] = ph.fluid_mass;
-  f.id[0] = 0;
-  return f;
-}
-
 // A plugin set up in a 2 m × 1 m box with the given solid bodies (at rest at set-up), evaluated on
 // one fluid particle with the bodies at the kinematics given.
 class BodiesProbe {
@@ -65,7 +50,7 @@ class BodiesProbe {
   }
 
   Point2 acceleration(Point2 p, Point2 v) {
-    FluidParticles f = one_particle(ph_, p, v);
+    FluidParticles f = test::one_fluid_particle(ph_, p, v);
     WallTerms out;
     out.resize_and_zero(1);
     StepContext ctx{*container_, ph_, 0.0, 1e-4, 0, nullptr, &motion_};
@@ -73,7 +58,7 @@ class BodiesProbe {
     return {out.ax[0], out.ay[0]};
   }
   double max_time_step(Point2 p) {
-    FluidParticles f = one_particle(ph_, p, {0, 0});
+    FluidParticles f = test::one_fluid_particle(ph_, p, {0, 0});
     StepContext ctx{*container_, ph_, 0.0, 1e-4, 0, nullptr, &motion_};
     return treatment_->max_time_step(ctx, f);
   }

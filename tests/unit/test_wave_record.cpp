@@ -63,7 +63,7 @@ TEST(WaveRecord, RecoversAnExactSinusoid) {
     EXPECT_LT(f.rms_rel, 1e-11);
     // Zero up-crossing: 8.47 periods hold 7 or 8 whole waves, each of max − min within the sampling bound
     // (ωΔt = 0.042: 1.8e-5 m); the mean crossing period is T to the linear interpolation's error, which
-    // is of third order at a crossing of the mean level (η'' = 0 there): measured ≤ 3e-16 s, round-off.
+    // is of third order at a crossing of the mean level (η'' = 0 there): round-off.
     EXPECT_GE(f.waves, 7);
     EXPECT_LE(f.waves, 8);
     EXPECT_LE(f.crest_to_trough_height, 2.0 * A + 1e-12);
@@ -105,8 +105,7 @@ TEST(WaveRecord, NoiseMovesTheHeightByItsStatisticalError) {
   // var a = var b = 2σ²/N (the regression covariance σ²(XᵀX)⁻¹ with Σcos² = Σsin² = N/2), so the standard
   // errors are 2σ√(2/N) for H (1.46e-4 m at N = 1500, 0.18 % of H), σ√(2/N)/A for φ (1.8e-3 rad) and σ/√N
   // for m; the harmonic adds no bias (orthogonal, above). Tolerance: 4 standard errors (a Gaussian
-  // exceeds it with probability 6e-5; the seed is fixed, so the test is deterministic anyway). Measured
-  // with this seed: H off by 0.43, φ by 0.95, m by 1.8 standard errors.
+  // exceeds it with probability 6e-5; the seed is fixed, so the test is deterministic anyway).
   const double A = 0.04, A2 = 0.004, phi = 0.7, sigma = 0.002;
   std::mt19937 rng(11);
   std::normal_distribution<double> noise(0.0, sigma);
@@ -126,8 +125,7 @@ TEST(WaveRecord, NoiseMovesTheHeightByItsStatisticalError) {
   // sample estimate scatters by about 1/√(2N) ≈ 2 % relative: 10 % bounds it.
   EXPECT_NEAR(f.rms_rel, std::sqrt(sigma * sigma + 0.5 * A2 * A2) / A, 0.1 * std::sqrt(sigma * sigma + 0.5 * A2 * A2) / A);
   // The model-free figure is not for such a record: the signal changes by AωΔt = 1.7 mm per sample at
-  // the mean level, less than σ, so noise adds crossings there and splits waves (10 periods, more waves;
-  // measured: 18 waves, a crest-to-trough height of 0.56 · 2A).
+  // the mean level, less than σ, so noise adds crossings there and splits waves (10 periods, more waves).
   EXPECT_GT(f.waves, 10);
 }
 
@@ -147,8 +145,8 @@ TEST(WaveRecord, AWindowAfterTheRampSeesTheSteadyWave) {
   EXPECT_GE(steady.crest_to_trough_height, 2.0 * A - sampling_bound(2.0 * A));
   EXPECT_LE(steady.crest_to_trough_height, 2.0 * A + 1e-12);
   // The whole record, ramp included, comes out lower: the window is what makes the figures the steady
-  // wave's. Measured: the fit 11 % low, the crest-to-trough height 4.8 % low (the ramp's first, smallest
-  // oscillations do not cross the record's mean and count as no wave).
+  // wave's: the ramp's small first oscillations pull the fit down, and those that do not cross the
+  // record's mean count as no wave.
   const wr::WaveFit all = wr::fit_wave(r.t, r.eta, kOmega, 0.0, 19.3);
   ASSERT_TRUE(all.ok) << all.reason;
   EXPECT_LT(all.height, 0.9 * 2.0 * A);

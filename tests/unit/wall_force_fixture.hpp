@@ -55,7 +55,7 @@ class WallForceProbe {
 
   // Wall acceleration on one fluid particle at p with velocity v (fluid at ρ0, c0).
   geometry::Point2 acceleration(geometry::Point2 p, geometry::Point2 v = {0, 0}) {
-    FluidParticles f = one_particle(p, v);
+    FluidParticles f = one_fluid_particle(ph_, p, v);
     WallTerms out;
     out.resize_and_zero(1);
     StepContext ctx{*container_, ph_, 0.0, 1e-4, 0, nullptr};
@@ -63,26 +63,12 @@ class WallForceProbe {
     return {out.ax[0], out.ay[0]};
   }
   double max_time_step(geometry::Point2 p) {
-    FluidParticles f = one_particle(p, {0, 0});
+    FluidParticles f = one_fluid_particle(ph_, p, {0, 0});
     StepContext ctx{*container_, ph_, 0.0, 1e-4, 0, nullptr};
     return treatment_->max_time_step(ctx, f);
   }
 
  private:
-  FluidParticles one_particle(geometry::Point2 p, geometry::Point2 v) const {
-    FluidParticles f;
-    f.resize(1);
-    f.x[0] = p.x;
-    f.y[0] = p.y;
-    f.vx[0] = v.x;
-    f.vy[0] = v.y;
-    f.rho[0] = ph_.eos.rho0;
-    f.p[0] = 0.0;
-    f.c[0] = ph_.eos.c0;
-    f.mass[0] = ph_.fluid_mass;
-    f.id[0] = 0;
-    return f;
-  }
   geometry::ContainerPtr container_;
   Physics ph_;
   std::shared_ptr<LoadedPlugin> plugin_;

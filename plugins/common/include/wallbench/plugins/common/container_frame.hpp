@@ -16,12 +16,29 @@
 // midpoint), and the free-slip image's tangential part carries ω × (x_g − x_i), a term of order ωh.
 // Gravity is turned into the container's axes (Physics::gx, gy); a fixed container passes through
 // untouched (the same objects: results stay bit-identical).
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
 #include "wallbench/plugin_api.hpp"
 
 namespace wallbench::plugins::common {
+
+// After a constraint ran on `frame` (the fluid in a body's frame, `before` as it was): the
+// particles it changed (position or velocity) go back to `world` through the body's kinematics k;
+// the others are left bit-for-bit as they were.
+inline void corrections_to_world(const BodyKinematics& k, const FluidParticles& frame, const FluidParticles& before,
+                                 FluidParticles& world) {
+  for (std::size_t i = 0; i < world.size(); ++i) {
+    if (frame.x[i] == before.x[i] && frame.y[i] == before.y[i] && frame.vx[i] == before.vx[i] && frame.vy[i] == before.vy[i]) continue;
+    const geometry::Point2 x = k.to_world({frame.x[i], frame.y[i]});
+    const geometry::Point2 v = k.rotate({frame.vx[i], frame.vy[i]}) + k.velocity_at(x);
+    world.x[i] = x.x;
+    world.y[i] = x.y;
+    world.vx[i] = v.x;
+    world.vy[i] = v.y;
+  }
+}
 
 class ContainerFrame {
  public:
@@ -79,17 +96,7 @@ class ContainerFrame {
   // After a constraint ran on fluid(): the particles it changed (position or velocity) go back to
   // `world`; the others are left bit-for-bit as they were.
   void corrections_to_world(const StepContext& ctx, const FluidParticles& before, FluidParticles& world) const {
-    const BodyKinematics& k = ctx.container_kinematics();
-    for (std::size_t i = 0; i < world.size(); ++i) {
-      if (frame_.x[i] == before.x[i] && frame_.y[i] == before.y[i] && frame_.vx[i] == before.vx[i] && frame_.vy[i] == before.vy[i])
-        continue;
-      const geometry::Point2 x = k.to_world({frame_.x[i], frame_.y[i]});
-      const geometry::Point2 v = k.rotate({frame_.vx[i], frame_.vy[i]}) + k.velocity_at(x);
-      world.x[i] = x.x;
-      world.y[i] = x.y;
-      world.vx[i] = v.x;
-      world.vy[i] = v.y;
-    }
+    common::corrections_to_world(ctx.container_kinematics(), frame_, before, world);
   }
 
  private:
@@ -164,6 +171,7 @@ class BodyFrame {
     to_body_frame(kinematics(ctx, b), world, frame_);
     return frame_;
   }
+  FluidParticles& fluid() { return frame_; }
 
   // ctx in body b's frame: its shape as the context's container, gravity in its axes, no motion
   // (the body is at rest there). A moving body's has no fluid grid (the core's grid is on the world
@@ -230,6 +238,44 @@ auto in_body_frame(BodyFrame& frame, const StepContext& ctx, std::size_t b, cons
   }
   const FluidParticles& f = frame.enter(ctx, b, fluid);
   return stage(frame.context(ctx, b), f);
+}
+
+// wall_terms_in_body_frame for bodies 0 … count − 1: stage(ctx, fluid, out, body) adds body `body`'s
+// fixed-wall terms (a plugin with one marker set per body).
+template <class Stage>
+void wall_terms_over_bodies(BodyFrame& frame, const StepContext& ctx, std::size_t count, const FluidParticles& fluid, WallTerms& out,
+                            Stage&& stage) {
+  for (std::size_t b = 0; b < count; ++b)
+    wall_terms_in_body_frame(frame, ctx, b, fluid, out,
+                             [&](const StepContext& c, const FluidParticles& f, WallTerms& o) { stage(c, f, o, b); });
+}
+
+// The largest over the fluid of a per-particle figure that adds over bodies 0 … count − 1 (a
+// stiffness ω² that sums every boundary particle's share): share(ctx, fluid, body, sum) adds body
+// `body`'s share, computed in its frame, into sum (the fluid's order). `sum` is the caller's buffer.
+template <class Share>
+double largest_sum_over_bodies(BodyFrame& frame, const StepContext& ctx, std::size_t count, const FluidParticles& fluid,
+                               std::vector<double>& sum, Share&& share) {
+  sum.assign(fluid.size(), 0.0);
+  for (std::size_t b = 0; b < count; ++b)
+    in_body_frame(frame, ctx, b, fluid, [&](const StepContext& c, const FluidParticles& f) { share(c, f, b, sum.data()); });
+  double largest = 0.0;
+  for (const double v : sum) largest = std::max(largest, v);
+  return largest;
+}
+
+// stage(ctx, fluid) correcting the fluid against body b, in its frame when it moves: the particles
+// it changed go back to the world (corrections_to_world), the others stay bit-for-bit.
+template <class Stage>
+void constraint_in_body_frame(BodyFrame& frame, const StepContext& ctx, std::size_t b, FluidParticles& fluid, Stage&& stage) {
+  if (!BodyFrame::needed(ctx, b)) {
+    if (b == 0) return stage(ctx, fluid);
+    return stage(frame.context(ctx, b), fluid);
+  }
+  frame.enter(ctx, b, fluid);
+  const FluidParticles before = frame.fluid();
+  stage(frame.context(ctx, b), frame.fluid());
+  corrections_to_world(BodyFrame::kinematics(ctx, b), frame.fluid(), before, fluid);
 }
 
 }  // namespace wallbench::plugins::common

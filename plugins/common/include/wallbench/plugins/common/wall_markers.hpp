@@ -90,16 +90,6 @@ struct WallMarkers {
     return m;
   }
 
-  // Copies the markers into the core's wall particles, for output only (they do not join the sums).
-  void publish(WallParticles& wall, const Physics& ph, double marker_mass) const {
-    wall.clear();
-    wall.joins_sums = false;
-    wall.wants_density_rate = false;
-    wall.positions_change = false;
-    for (std::size_t b = 0; b < size(); ++b)
-      wall.push_back(x[b], y[b], 0.0, 0.0, ph.eos.rho0, 0.0, ph.eos.c0, marker_mass, nx[b], ny[b], 0, -1);
-  }
-
   // Appends the markers to the core's wall particles as body `body`'s (the core carries them with
   // it), for output only; the flags are publish_bodies'.
   void append_to(WallParticles& wall, const Physics& ph, double marker_mass, std::int32_t body) const {
@@ -116,13 +106,29 @@ struct WallMarkers {
 
 // One marker set per wall body (index = the body's: 0 the container, plugin_api.hpp WallBody) into
 // the core's wall particles, for output only, each marker with its body so that the core carries
-// it. With the container alone: exactly WallMarkers::publish.
+// it.
 inline void publish_bodies(const std::vector<WallMarkers>& bodies, WallParticles& wall, const Physics& ph, double marker_mass) {
   wall.clear();
   wall.joins_sums = false;
   wall.wants_density_rate = false;
   wall.positions_change = false;
   for (std::size_t k = 0; k < bodies.size(); ++k) bodies[k].append_to(wall, ph, marker_mass, static_cast<std::int32_t>(k));
+}
+
+// run_summary's facts of one marker set per body: their number, the largest gap between
+// neighbours, and with bodies the number on each.
+inline void summarise_markers(const std::vector<WallMarkers>& bodies, nlohmann::json& summary) {
+  std::size_t count = 0;
+  double spacing = 0.0;
+  for (const auto& m : bodies) {
+    count += m.size();
+    spacing = std::max(spacing, m.max_spacing());
+  }
+  summary["boundary_particles"] = count;
+  summary["max_bp_spacing"] = spacing;
+  if (bodies.size() < 2) return;
+  summary["boundary_particles_per_body"] = nlohmann::json::array();
+  for (const auto& m : bodies) summary["boundary_particles_per_body"].push_back(m.size());
 }
 
 // For every fluid particle i (OpenMP over i, gather only), calls
