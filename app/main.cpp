@@ -16,6 +16,7 @@
 
 #include "wallbench/driver/check_plugin.hpp"
 #include "wallbench/driver/compare.hpp"
+#include "wallbench/driver/figures_command.hpp"
 #include "wallbench/driver/scheduler.hpp"
 #include "wallbench/errors.hpp"
 #include "wallbench/host/plugin_host.hpp"
@@ -108,6 +109,7 @@ int main(int argc, char** argv) {
   wallbench::driver::register_compare_command(app, exit_code);
   wallbench::driver::register_check_plugin_command(app, exit_code);
   wallbench::driver::register_new_plugin_command(app, exit_code);
+  wallbench::driver::register_figures_command(app, exit_code);
 
   try {
     app.parse(argc, argv);

@@ -58,7 +58,9 @@ function(wallbench_test_suite name label)
   endif()
   add_executable(wallbench_${name}_tests ${sources})
   target_link_libraries(wallbench_${name}_tests PRIVATE wallbench_core wallbench_geometry GTest::gtest GTest::gtest_main)
-  if(name STREQUAL "conformance")  # the checks `wallbench check-plugin` runs (driver/src/conformance.cpp)
+  # conformance: the checks `wallbench check-plugin` runs (driver/src/conformance.cpp); cli: the
+  # figure catalogue's tests read the catalogue beside the runs they check.
+  if(name STREQUAL "conformance" OR name STREQUAL "cli")
     target_link_libraries(wallbench_${name}_tests PRIVATE wallbench_driver)
   endif()
   if(name STREQUAL "unit")  # the plugins' own unit tests reach their implementation, not their library

@@ -12,6 +12,7 @@
 #include <set>
 #include <sstream>
 
+#include "wallbench/driver/figure_catalogue.hpp"
 #include "wallbench/driver/report.hpp"
 #include "wallbench/errors.hpp"
 
@@ -19,43 +20,30 @@ namespace wallbench::driver {
 
 namespace {
 
-// ---- the figures a baseline can gate -------------------------------------------------------------
+// ---- the figures a baseline can gate ---------------------------------------------------------------
 // A baseline entry holds, per figure X, its accepted range: "X": {"min": lo, "max": hi} (either
 // side may be absent). Hand-written entries may also use the flat forms "max_X" (X <= v), "min_X"
 // (X >= v) and "max_abs_X" (|X| <= v), the format of the first baselines; several constraints on one
-// figure intersect. Each figure is one check (one JUnit test case) named X.
-struct Figure {
-  const char* name;     // check name and baseline key
-  const char* pointer;  // where the figure is in the row (summary.json + driver block)
+// figure intersect. Each figure is one check (one JUnit test case) named X. Which figures a baseline
+// gates, and how, is the catalogue's GateRule (figure_catalogue.hpp).
+struct GatedFigure {
+  std::string name;     // check name and baseline key
+  std::string pointer;  // where the figure is in the row (summary.json + driver block)
   bool count;           // a particle count: written one-sided (max only), rounded up to an integer
   bool written;         // --write-baseline bounds it when the run measured it
   double floor;         // absolute floor of the written half-width: round-off and thread-order noise only
 };
-const Figure kFigures[] = {
-    // penetration counts: one-sided (fewer escapes is never a regression)
-    {"escaped_total", "/penetration/escaped_total", true, true, 2},
-    {"crossings", "/penetration/crossings", true, true, 2},
-    {"crossed_particles", "/penetration/crossed_particles", true, true, 2},
-    {"outside_max", "/penetration/outside_max", true, false, 2},
-    // energy ledger: two-sided bands (a wall that creates energy moves energy_mech_rel toward 0)
-    {"energy_residual_rel", "/drift/energy_residual_rel", false, true, 2e-5},
-    {"energy_residual_max_rel", "/drift/energy_residual_max_rel", false, true, 2e-5},
-    {"energy_mech_rel", "/drift/energy_mech_rel", false, true, 2e-5},
-    {"wall_work_force_rel", "/drift/wall_work_force_rel", false, false, 2e-5},
-    {"wall_work_constraint_rel", "/drift/wall_work_constraint_rel", false, false, 2e-5},
-    {"mass_rel", "/drift/mass_rel", false, false, 1e-9},
-    {"momentum_x_rel", "/drift/momentum_x_rel", false, false, 1e-3},
-    {"max_depth_over_dx", "/penetration/max_depth_over_dx", false, false, 0.01},
-    // errors against experiments
-    {"surge_front_rms_error_Z", "/validation/surge_front/rms_error_Z", false, true, 0.01},
-    {"surge_front_rms_error_Z_shifted", "/validation/surge_front/rms_error_Z_shifted", false, false, 0.01},
-    {"residual_height_rms_error_H", "/validation/residual_height/rms_error_H", false, true, 0.01},
-    {"hydrostatic_intercept_rel_error", "/validation/hydrostatic_field/intercept_rel_error", false, true, 0.01},
-    {"hydrostatic_slope_rel_error", "/validation/hydrostatic_field/slope_rel_error", false, true, 0.01},
-    {"hydrostatic_wall_load_rel_error", "/validation/hydrostatic_field/wall_load_rel_error", false, true, 0.01},
-    {"hydrostatic_near_wall_row_anomaly", "/validation/hydrostatic_field/near_wall_row_anomaly", false, false, 0.01},
-    {"spurious_velocity", "/validation/spurious_velocity/max_over_sqrt_gH", false, false, 0.01},
-};
+
+const std::vector<GatedFigure>& gated_figures() {
+  static const std::vector<GatedFigure> all = [] {
+    std::vector<GatedFigure> out;
+    for (const auto& f : figure_catalogue())
+      if (f.gate.kind != GateKind::None)
+        out.push_back({f.name, f.pointer, f.gate.kind == GateKind::OneSided, f.gate.written, f.gate.floor});
+    return out;
+  }();
+  return all;
+}
 
 // Figures that no longer exist, and what replaced them (an old baseline naming one is bad input
 // with this hint rather than "unknown bound").
@@ -73,8 +61,8 @@ const Removed kRemoved[] = {
 // --write-baseline margins: the band m ± max(r |m|, floor) around the measured m.
 constexpr double kRelative = 0.25;
 
-const Figure* figure_named(const std::string& name) {
-  for (const auto& f : kFigures)
+const GatedFigure* figure_named(const std::string& name) {
+  for (const auto& f : gated_figures())
     if (name == f.name) return &f;
   return nullptr;
 }
@@ -225,7 +213,7 @@ nlohmann::json load_baseline(const std::filesystem::path& file) {
     throw InputError(file.string(), "baseline has no \"plugins\" object",
                      "see docs/compare.md for the format, or write one with --write-baseline");
   std::string names;
-  for (const auto& f : kFigures) names += std::string(names.empty() ? "" : ", ") + f.name;
+  for (const auto& f : gated_figures()) names += std::string(names.empty() ? "" : ", ") + f.name;
   for (auto it = b["plugins"].begin(); it != b["plugins"].end(); ++it) {
     const std::string where = file.string() + ": /plugins/" + it.key();
     if (!it->is_object()) throw InputError(where, "must be an object", "");
@@ -288,7 +276,7 @@ std::vector<Check> check_against_baseline(const nlohmann::json& baseline, const 
     st.message = "status " + r.status + ", baseline allows " + expected + (r.note.empty() ? "" : " (" + r.note + ")");
     checks.push_back(st);
     if (refused) continue;  // a refused pair has no figures to check
-    for (const auto& fig : kFigures) {
+    for (const auto& fig : gated_figures()) {
       const Band band = band_of(entry, fig.name);
       if (!band.any) continue;
       Check c{r.spec.boundary, fig.name, true, false, "", 0.0};
@@ -416,10 +404,10 @@ void write_baseline(const std::filesystem::path& file, const std::string& scenar
   margins["relative"] = kRelative;
   margins["band"] = "[m - d, m + d], d = max(relative x |m|, floor), rounded outward to 3 significant digits";
   margins["counts"] = "max = ceil(m + max(relative x m, floor)), no min: fewer is never a regression";
-  for (const auto& f : kFigures)
+  for (const auto& f : gated_figures())
     margins["floor"][f.name] = f.count ? nlohmann::ordered_json(static_cast<long long>(f.floor)) : nlohmann::ordered_json(f.floor);
   margins["written"] = nlohmann::ordered_json::array();
-  for (const auto& f : kFigures)
+  for (const auto& f : gated_figures())
     if (f.written) margins["written"].push_back(f.name);
   b.erase("margins");
   for (const auto& r : results) {
@@ -428,7 +416,7 @@ void write_baseline(const std::filesystem::path& file, const std::string& scenar
     nlohmann::json entry = nlohmann::json::object();
     nlohmann::json measured = nlohmann::json::object();
     entry["status"] = r.status;
-    for (const auto& f : kFigures) {
+    for (const auto& f : gated_figures()) {
       const auto* v = find_value(row, f.pointer);
       if (!v || !v->is_number()) continue;
       const double m = v->get<double>();
@@ -473,7 +461,7 @@ void write_baseline(const std::filesystem::path& file, const std::string& scenar
     nlohmann::ordered_json e;
     const auto& src = *it;
     if (src.contains("status")) e["status"] = ordered(src["status"]);
-    for (const auto& f : kFigures) {
+    for (const auto& f : gated_figures()) {
       if (src.contains(f.name)) {
         nlohmann::ordered_json band;  // "min" before "max"
         for (const char* side : {"min", "max"})

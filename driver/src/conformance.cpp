@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "wallbench/driver/figure_catalogue.hpp"
 #include "wallbench/driver/scheduler.hpp"
 #include "wallbench/errors.hpp"
 #include "wallbench/host/plugin_host.hpp"
@@ -149,12 +150,6 @@ const std::vector<std::string>& check_names() {
 // ---- the checks --------------------------------------------------------------------------------
 
 namespace {
-
-double number_at(const json& j, const std::string& pointer) {
-  const json::json_pointer ptr(pointer);
-  if (!j.is_object() || !j.contains(ptr) || !j.at(ptr).is_number()) return NAN;
-  return j.at(ptr).get<double>();
-}
 
 std::string format(double v) {
   std::ostringstream s;
@@ -356,16 +351,16 @@ void check_hydrostatic(CheckResult& r, const CheckContext& ctx, const fs::path& 
   const json& s = c.summary;
   Recorder rec(r, ctx);
   // A tank at rest: no particle may ever be outside, and none may even cross before a correction.
-  rec.zero("hydrostatic_escaped_total", number_at(s, "/penetration/escaped_total"));
-  rec.zero("hydrostatic_outside_max", number_at(s, "/penetration/outside_max"));
-  rec.zero("hydrostatic_crossings", number_at(s, "/penetration/crossings"));
-  const auto field = [&](const char* key) { return std::abs(number_at(s, std::string("/validation/hydrostatic_field/") + key)); };
+  rec.zero("hydrostatic_escaped_total", figure_value(s, "escaped_total"));
+  rec.zero("hydrostatic_outside_max", figure_value(s, "outside_max"));
+  rec.zero("hydrostatic_crossings", figure_value(s, "crossings"));
+  const auto field = [&](const char* key) { return std::abs(figure_value(s, std::string("hydrostatic_") + key)); };
   rec.bound("hydrostatic_wall_load_rel_error", field("wall_load_rel_error"));
   rec.bound("hydrostatic_intercept_rel_error", field("intercept_rel_error"));
   rec.bound("hydrostatic_slope_rel_error", field("slope_rel_error"));
   rec.bound("hydrostatic_near_wall_row_anomaly", field("near_wall_row_anomaly"));
-  rec.bound("hydrostatic_spurious_speed_over_sqrt_gH", number_at(s, "/validation/spurious_velocity/max_over_sqrt_gH"));
-  rec.bound("hydrostatic_energy_residual_max_rel", number_at(s, "/drift/energy_residual_max_rel"));
+  rec.bound("hydrostatic_spurious_speed_over_sqrt_gH", figure_value(s, "spurious_velocity"));
+  rec.bound("hydrostatic_energy_residual_max_rel", figure_value(s, "energy_residual_max_rel"));
 }
 
 void check_impact(CheckResult& r, const CheckContext& ctx, const fs::path& dir) {
@@ -375,19 +370,19 @@ void check_impact(CheckResult& r, const CheckContext& ctx, const fs::path& dir) 
   if (!ran_ok(r, c, true)) return;
   const json& s = c.summary;
   Recorder rec(r, ctx);
-  rec.bound(r.check + "_energy_residual_max_rel", number_at(s, "/drift/energy_residual_max_rel"));
-  const double crossings = number_at(s, "/penetration/crossings");
+  rec.bound(r.check + "_energy_residual_max_rel", figure_value(s, "energy_residual_max_rel"));
+  const double crossings = figure_value(s, "crossings");
   rec.bound(r.check + "_crossings", crossings);
   // A plugin that returns run-away particles says how often: recorded next to the escapes, so a
   // zero count is never mistaken for an untouched run. Every return is a particle that ended a
   // step outside, so the core (which counts before any correction) saw at least as many crossings.
-  const double returns = number_at(s, "/boundary_summary/run_away_reflections");
+  const double returns = figure_value(s, "run_away_reflections");
   if (!std::isnan(returns)) {
     rec.bound(r.check + "_run_away_reflections", returns);
     rec.at_least(r.check + "_crossings_vs_returns", crossings, returns, "the core must see every particle the plugin returned");
   }
-  rec.bound(r.check + "_crossed_particles", number_at(s, "/penetration/crossed_particles"));
-  rec.escapes(r.check + "_escaped_total", number_at(s, "/penetration/escaped_total"));
+  rec.bound(r.check + "_crossed_particles", figure_value(s, "crossed_particles"));
+  rec.escapes(r.check + "_escaped_total", figure_value(s, "escaped_total"));
 }
 
 // The dam break (settled first) to 0.6 s: the energy ledger closes, nothing escapes, and the fair
@@ -400,12 +395,12 @@ void check_energy_ledger(CheckResult& r, const CheckContext& ctx, const fs::path
   Recorder rec(r, ctx);
   if (!(s.contains("/fair_start/settle/enabled"_json_pointer) && s.at("/fair_start/settle/enabled"_json_pointer) == true))
     r.problems.push_back("the dam break did not settle before release (summary /fair_start/settle/enabled)");
-  rec.bound("dam_break_escaped_total", number_at(s, "/penetration/escaped_total"));
-  rec.bound("energy_residual_rel", std::abs(number_at(s, "/drift/energy_residual_rel")));
-  rec.bound("energy_residual_max_rel", number_at(s, "/drift/energy_residual_max_rel"));
-  rec.bound("dam_break_early_wall_work_abs_rel", std::abs(number_at(s, "/fair_start/early/wall_work_rel")));
-  rec.bound("dam_break_early_top_rise_over_dx", number_at(s, "/fair_start/early/top_rise_over_dx"));
-  rec.bound("dam_break_crossings", number_at(s, "/penetration/crossings"));
+  rec.bound("dam_break_escaped_total", figure_value(s, "escaped_total"));
+  rec.bound("energy_residual_rel", std::abs(figure_value(s, "energy_residual_rel")));
+  rec.bound("energy_residual_max_rel", figure_value(s, "energy_residual_max_rel"));
+  rec.bound("dam_break_early_wall_work_abs_rel", std::abs(figure_value(s, "early_wall_work_rel")));
+  rec.bound("dam_break_early_top_rise_over_dx", figure_value(s, "early_top_rise_over_dx"));
+  rec.bound("dam_break_crossings", figure_value(s, "crossings"));
 }
 
 std::string read_file(const fs::path& f) {
@@ -466,10 +461,10 @@ void check_standing_wave(CheckResult& r, const CheckContext& ctx, const fs::path
   if (!ran_ok(r, c, true)) return;
   const json& s = c.summary;
   Recorder rec(r, ctx);
-  rec.bound("standing_wave_period_abs_rel_error", std::abs(number_at(s, "/validation/standing_wave/period_rel_error")));
-  rec.bound("standing_wave_fit_rms_rel", number_at(s, "/validation/standing_wave/fit_rms_rel"));
-  rec.bound("standing_wave_energy_residual_max_rel", number_at(s, "/drift/energy_residual_max_rel"));
-  rec.bound("standing_wave_escaped_total", number_at(s, "/penetration/escaped_total"));
+  rec.bound("standing_wave_period_abs_rel_error", std::abs(figure_value(s, "standing_wave_period_rel_error")));
+  rec.bound("standing_wave_fit_rms_rel", figure_value(s, "standing_wave_fit_rms"));
+  rec.bound("standing_wave_energy_residual_max_rel", figure_value(s, "energy_residual_max_rel"));
+  rec.bound("standing_wave_escaped_total", figure_value(s, "escaped_total"));
 }
 
 // ---- moving walls (docs/metrics.md "Wall loads"; experiments/*_tank.json, forced_sloshing.json) ----
@@ -491,15 +486,16 @@ void check_translating_tank(CheckResult& r, const CheckContext& ctx, const fs::p
   if (refused_up_front(r, moving) || !ran_ok(r, rest, true) || !ran_ok(r, moving, true)) return;
   const json &a = rest.summary, &b = moving.summary;
   Recorder rec(r, ctx);
-  const auto difference = [&](const std::string& pointer) { return std::abs(number_at(a, pointer) - number_at(b, pointer)); };
-  rec.bound("translating_tank_spurious_speed_difference", difference("/validation/spurious_velocity/max_over_sqrt_gH"));
+  const auto difference = [&](const std::string& name) { return std::abs(figure_value(a, name) - figure_value(b, name)); };
+  rec.bound("translating_tank_spurious_speed_difference", difference("spurious_velocity"));
   double field = 0.0;
-  for (const char* key : {"intercept_rel_error", "slope_rel_error", "wall_load_rel_error", "near_wall_row_anomaly"})
-    field = std::max(field, difference(std::string("/validation/hydrostatic_field/") + key));
+  for (const char* name : {"hydrostatic_intercept_rel_error", "hydrostatic_slope_rel_error", "hydrostatic_wall_load_rel_error",
+                           "hydrostatic_near_wall_row_anomaly"})
+    field = std::max(field, difference(name));
   rec.bound("translating_tank_field_difference", field);
-  rec.bound("translating_tank_crossings_difference", difference("/penetration/crossings"));
-  rec.bound("translating_tank_energy_residual_max_rel", number_at(b, "/drift/energy_residual_max_rel"));
-  rec.escapes("translating_tank_escaped_total", number_at(b, "/penetration/escaped_total"));
+  rec.bound("translating_tank_crossings_difference", difference("crossings"));
+  rec.bound("translating_tank_energy_residual_max_rel", figure_value(b, "energy_residual_max_rel"));
+  rec.escapes("translating_tank_escaped_total", figure_value(b, "escaped_total"));
 }
 
 // A tank accelerated at 0.2 g (ramped in over 4 s): the surface slope against -a/g and the
@@ -509,10 +505,10 @@ void check_accelerating_tank(CheckResult& r, const CheckContext& ctx, const fs::
   if (refused_up_front(r, c) || !ran_ok(r, c, true)) return;
   const json& s = c.summary;
   Recorder rec(r, ctx);
-  rec.bound("accelerating_tank_slope_abs_rel_error", std::abs(number_at(s, "/validation/accelerating_tank/slope_rel_error")));
-  rec.bound("accelerating_tank_pressure_gradient_rel_error", number_at(s, "/validation/accelerating_tank/pressure_gradient_rel_error"));
-  rec.bound("accelerating_tank_energy_residual_max_rel", number_at(s, "/drift/energy_residual_max_rel"));
-  rec.escapes("accelerating_tank_escaped_total", number_at(s, "/penetration/escaped_total"));
+  rec.bound("accelerating_tank_slope_abs_rel_error", std::abs(figure_value(s, "accel_slope_rel_error")));
+  rec.bound("accelerating_tank_pressure_gradient_rel_error", figure_value(s, "accel_pressure_gradient_rel_error"));
+  rec.bound("accelerating_tank_energy_residual_max_rel", figure_value(s, "energy_residual_max_rel"));
+  rec.escapes("accelerating_tank_escaped_total", figure_value(s, "escaped_total"));
 }
 
 // A tank oscillated horizontally below its first natural period (forced_sloshing.json at dx =
@@ -525,14 +521,14 @@ void check_oscillating_tank(CheckResult& r, const CheckContext& ctx, const fs::p
   Recorder rec(r, ctx);
   // A response the two-frequency fit cannot resolve has no natural period: a failure, unless the
   // plugin's bounds record it as a measured weakness ("oscillating_tank_free_mode_fitted": false).
-  const double period_error = number_at(s, "/validation/forced_sloshing/natural_period_rel_error");
+  const double period_error = figure_value(s, "forced_sloshing_natural_period_rel_error");
   if (std::isfinite(period_error) || ctx.bounds.flag_for(ctx.plugin_name, "oscillating_tank_free_mode_fitted", true))
     rec.bound("oscillating_tank_natural_period_abs_rel_error", std::abs(period_error));
   else
     r.notes.push_back("RECORDED WEAKNESS: " + ctx.plugin_name + "'s forced response has no free mode the fit resolves (bounds file)");
-  rec.bound("oscillating_tank_peak_ratio_deviation", std::abs(1.0 - number_at(s, "/validation/forced_sloshing/peak_ratio")));
-  rec.bound("oscillating_tank_energy_residual_max_rel", number_at(s, "/drift/energy_residual_max_rel"));
-  rec.escapes("oscillating_tank_escaped_total", number_at(s, "/penetration/escaped_total"));
+  rec.bound("oscillating_tank_peak_ratio_deviation", std::abs(1.0 - figure_value(s, "forced_sloshing_peak_ratio")));
+  rec.bound("oscillating_tank_energy_residual_max_rel", figure_value(s, "energy_residual_max_rel"));
+  rec.escapes("oscillating_tank_escaped_total", figure_value(s, "escaped_total"));
 }
 
 // A closed circular tank full of water turning at 1 rad/s with it (rotating_tank.json at dx =
@@ -543,9 +539,9 @@ void check_rotating_tank(CheckResult& r, const CheckContext& ctx, const fs::path
   const json& s = c.summary;
   Recorder rec(r, ctx);
   constexpr double kOmegaR = 0.5;  // m/s: 1 rad/s at the 0.5 m wall (experiments/rotating_tank.json)
-  rec.bound("rotating_tank_relative_speed_over_omega_r", number_at(s, "/moving_walls/relative_speed_max") / kOmegaR);
-  rec.bound("rotating_tank_energy_residual_max_rel", number_at(s, "/drift/energy_residual_max_rel"));
-  rec.escapes("rotating_tank_escaped_total", number_at(s, "/penetration/escaped_total"));
+  rec.bound("rotating_tank_relative_speed_over_omega_r", figure_value(s, "relative_speed_max") / kOmegaR);
+  rec.bound("rotating_tank_energy_residual_max_rel", figure_value(s, "energy_residual_max_rel"));
+  rec.escapes("rotating_tank_escaped_total", figure_value(s, "escaped_total"));
 }
 
 // A piston pushes into a resting pool (piston_stroke.json at dx = 0.02): the water's thrust on it
@@ -557,10 +553,9 @@ void check_piston_stroke(CheckResult& r, const CheckContext& ctx, const fs::path
   const json& s = c.summary;
   Recorder rec(r, ctx);
   constexpr double kThrust = 1000.0 * 9.81 * 0.2 * 0.2 / 2.0;  // N/m: ρ0 g h²/2, h = 0.2 m (experiments/piston_stroke.json)
-  rec.bound("piston_stroke_thrust_at_rest_abs_rel_error",
-            std::abs(-number_at(s, "/moving_walls/bodies/piston/fx_at_release") / kThrust - 1.0));
-  rec.bound("piston_stroke_energy_residual_max_rel", number_at(s, "/drift/energy_residual_max_rel"));
-  rec.escapes("piston_stroke_escaped_total", number_at(s, "/penetration/escaped_total"));
+  rec.bound("piston_stroke_thrust_at_rest_abs_rel_error", std::abs(-figure_value(s, "body_piston_fx_at_release") / kThrust - 1.0));
+  rec.bound("piston_stroke_energy_residual_max_rel", figure_value(s, "energy_residual_max_rel"));
+  rec.escapes("piston_stroke_escaped_total", figure_value(s, "escaped_total"));
 }
 
 CheckResult run_check(const std::string& check, const CheckContext& ctx) {

@@ -3,9 +3,10 @@
 
 Usage:  /usr/bin/python3 experiments/plots/plot_comparison.py --dir results/dam_break [--data DIR]
 
-Reads DIR/comparison.json (the list of run summaries, each with driver.run_dir) and every run's
-series.csv, run.json and particles.pvd, and writes DIR/plots/*.png, one figure each, every plugin
-overlaid:
+Reads DIR/comparison.json (the list of run summaries, each with driver.run_dir), DIR/figures.json
+(the figure catalogue: which summary figures the bar panels and the sweep plots draw, their pointers,
+headers and units) and every run's series.csv, run.json and particles.pvd, and writes
+DIR/plots/*.png, one figure each, every plugin overlaid:
 
   surge_front.png        Z = (x_front - x0)/a against T = t sqrt(2g/a), with Martin & Moyce (1952)
   residual_height.png    H = eta/(n^2 a) against tau = t sqrt(g/a), with Martin & Moyce table 6
@@ -110,6 +111,72 @@ def get(d, *keys, default=None):
             return default
         d = d[k]
     return d
+
+
+class Catalogue:
+    """DIR/figures.json, the figure catalogue written with every comparison (docs/metrics.md "Every
+    figure"); empty when the folder predates it (its bar panels and sweep plots are then skipped)."""
+
+    def __init__(self, path):
+        data = load_json(path)
+        self.figures = data.get("figures", []) if isinstance(data, dict) else []
+
+    def plotted(self, plot):
+        """The figures the catalogue draws in the plot named `plot`, in catalogue order."""
+        return [f for f in self.figures if plot in (f.get("plots") or [])]
+
+
+def resolve(row, pointer):
+    """The value at a JSON pointer in a row, or None."""
+    d = row
+    for part in pointer.split("/")[1:]:
+        part = part.replace("~1", "/").replace("~0", "~")
+        if not isinstance(d, dict) or part not in d:
+            return None
+        d = d[part]
+    return d
+
+
+def figure_value(row, fig, magnitude=False):
+    """A catalogue figure's number in a row: a family's (one per probe or body) mean over its members;
+    with magnitude, |value| for a figure the study ranks by its magnitude."""
+    if fig.get("family"):
+        members = resolve(row, fig.get("family_object", ""))
+        keys = list(members) if isinstance(members, dict) else []
+        vals = [number(resolve(row, fig["pointer"].replace(fig["family"], k))) for k in keys]
+        vals = [v for v in vals if v is not None]
+        x = sum(vals) / len(vals) if vals else None
+    else:
+        x = number(resolve(row, fig["pointer"]))
+    if x is not None and magnitude and get(fig, "rank", "by") == "magnitude":
+        x = abs(x)
+    return x
+
+
+def figure_title(fig, magnitude=False):
+    """The panel title of a catalogue figure: its header, |header| when drawn as a magnitude, and its unit."""
+    title = fig.get("header", fig.get("name", "?"))
+    if magnitude and get(fig, "rank", "by") == "magnitude":
+        title = "|%s|" % title
+    unit = fig.get("unit", "")
+    return title if unit in ("", "1") else "%s (%s)" % (title, unit)
+
+
+def catalogue_panels(catalogue, plot):
+    """bar_panels' (title, getter) pairs for the catalogue's figures of `plot`; a paired figure
+    (simulation / reference) is drawn as a bar and a black tick."""
+    panels = []
+    for fig in catalogue.plotted(plot):
+        paired = fig.get("paired")
+
+        def getter(c, fig=fig, paired=paired):
+            v = figure_value(c.row, fig)
+            if v is None or not paired:
+                return v
+            return (v, number(resolve(c.row, paired["pointer"])))
+
+        panels.append((figure_title(fig) + (" (black: reference)" if paired else ""), getter))
+    return panels
 
 
 class Case:
@@ -331,41 +398,20 @@ def bar_panels(cases, panels, title, out, name):
     return save(fig, out, name)
 
 
-def summary_figure(*section):
-    """key -> (case -> the number at section/key of its summary row, or None)."""
-    return lambda key: (lambda c: number(get(c.row, *section, key)))
-
-
-def fig_front_fit(cases, out):
+def fig_front_fit(cases, catalogue, out):
     cases = [c for c in cases if get(c.row, "validation", "surge_front")]
     if not cases:
         return None
-
-    sf = summary_figure("validation", "surge_front")
-
-    def slope(c):
-        v = sf("slope_dZdT")(c)
-        return None if v is None else (v, sf("slope_dZdT_reference")(c))
-
-    return bar_panels(cases, [("RMS of Z - Z_M&M", sf("rms_error_Z")),
-                              ("RMS after the best-fit shift", sf("rms_error_Z_shifted")),
-                              ("best-fit shift in T (> 0: ahead)", sf("time_shift_T")),
-                              ("front speed dZ/dT (black: Martin & Moyce)", slope)],
-                      "Surge front against Martin & Moyce (1952)", out, "front_fit.png")
+    return bar_panels(cases, catalogue_panels(catalogue, "front_fit"), "Surge front against Martin & Moyce (1952)", out,
+                      "front_fit.png")
 
 
-def fig_hydrostatic(cases, out):
+def fig_hydrostatic(cases, catalogue, out):
     cases = [c for c in cases if get(c.row, "validation", "hydrostatic_field")]
     if not cases:
         return None
-
-    hf = summary_figure("validation", "hydrostatic_field")
-
-    return bar_panels(cases, [("interior intercept a/(ρ0 g η) − 1", hf("intercept_rel_error")),
-                              ("interior slope −b/(ρ0 g) − 1", hf("slope_rel_error")),
-                              ("wall load F/(M g) − 1", hf("wall_load_rel_error")),
-                              ("row-1 anomaly (first row at the wall,\nnot the field)", hf("near_wall_row_anomaly"))],
-                      "Hydrostatic field (time-averaged after settle_time)", out, "hydrostatic.png")
+    return bar_panels(cases, catalogue_panels(catalogue, "hydrostatic"), "Hydrostatic field (time-averaged after settle_time)",
+                      out, "hydrostatic.png")
 
 
 def sensor_signal(case, name):
@@ -538,47 +584,14 @@ def fig_snapshots(case, out):
     return save(fig, out, "snapshot_%s.png" % re.sub(r"[^A-Za-z0-9_.-]", "_", case.name))
 
 
-def fig_cost(cases, out):
+def fig_cost(cases, catalogue, out):
     cases = [c for c in cases if isinstance(c.row.get("wall_seconds"), (int, float))]
     if not cases:
         return None
-    fig, (a1, a2) = plt.subplots(1, 2, figsize=(11, 4))
-    names = [c.label for c in cases]
-    a1.barh(names, [c.row["wall_seconds"] for c in cases])
-    a1.set_xlabel("wall seconds")
-    a2.barh(names, [c.row.get("particle_steps_per_second", 0) for c in cases])
-    a2.set_xlabel("particle-steps per second")
-    for ax in (a1, a2):
-        ax.grid(alpha=0.3, axis="x")
-    fig.suptitle("Cost")
-    fig.tight_layout()
-    return save(fig, out, "cost.png")
+    return bar_panels(cases, catalogue_panels(catalogue, "cost"), "Cost", out, "cost.png")
 
 
 # ---- sweeps -------------------------------------------------------------------------------------------
-
-def probe_rms(row):
-    probes = get(row, "validation", "probes", default={}) or {}
-    vals = [number(p.get("rms_error_over_rhogH")) for p in probes.values() if isinstance(p, dict)]
-    vals = [v for v in vals if v is not None]
-    return sum(vals) / len(vals) if vals else None
-
-
-def absolute(x):
-    return abs(x) if x is not None else None
-
-
-SWEEP_METRICS = [
-    ("escaped_total", "escaped (particles)", lambda r: number(get(r, "penetration", "escaped_total"))),
-    ("crossings", "crossings (particle-steps)", lambda r: number(get(r, "penetration", "crossings"))),
-    ("energy_residual", "|E residual| / E0", lambda r: absolute(number(get(r, "drift", "energy_residual_rel")))),
-    ("energy_mech", "E drift / E0", lambda r: number(get(r, "drift", "energy_mech_rel"))),
-    ("front_rms", "front rms (Z)", lambda r: number(get(r, "validation", "surge_front", "rms_error_Z"))),
-    ("p_intercept", "|p intercept err|",
-     lambda r: absolute(number(get(r, "validation", "hydrostatic_field", "intercept_rel_error")))),
-    ("probe_rms", "probe rms (p/ρgH)", probe_rms),
-]
-
 
 def sweep_keys(cases):
     keys = []
@@ -589,7 +602,14 @@ def sweep_keys(cases):
     return keys
 
 
-def fig_sweeps(cases, out):
+def sweep_metrics(catalogue):
+    """(key, title, getter) of the catalogue's figures drawn against swept values; the ones a study
+    ranks by magnitude are drawn as |value|, a family as its mean over its members."""
+    return [(f["name"], figure_title(f, magnitude=True), (lambda r, f=f: figure_value(r, f, magnitude=True)))
+            for f in catalogue.plotted("sweep")]
+
+
+def fig_sweeps(cases, catalogue, out):
     """One figure per swept key: every headline metric against the key's values, one line per plugin
     and combination of the other swept values. Runs that did not end ok are left out."""
     written = []
@@ -605,7 +625,7 @@ def fig_sweeps(cases, out):
                 values.append(v)
         numeric = all(number(v) is not None for v in values)
         xpos = (lambda v: v) if numeric else (lambda v: values.index(v))
-        metrics = [m for m in SWEEP_METRICS if any(m[2](c.row) is not None for c in mine)]
+        metrics = [m for m in sweep_metrics(catalogue) if any(m[2](c.row) is not None for c in mine)]
         if not metrics:
             continue
         groups = {}
@@ -722,12 +742,14 @@ def main():
         return 2
     data_dirs = args.data + [os.path.join(EXPERIMENTS, "data")]
     cases = [Case(r) for r in rows if r.get("status") != "interrupted"]
+    catalogue = Catalogue(os.path.join(args.dir, "figures.json"))
     out = os.path.join(args.dir, "plots")
     os.makedirs(out, exist_ok=True)
     jobs = [lambda: fig_surge_front(cases, data_dirs, out), lambda: fig_residual_height(cases, data_dirs, out),
             lambda: fig_energy(cases, out), lambda: fig_outside(cases, out),
-            lambda: fig_front_fit(cases, out), lambda: fig_hydrostatic(cases, out),
-            lambda: fig_probes(cases, data_dirs, out), lambda: fig_cost(cases, out), lambda: fig_sweeps(cases, out),
+            lambda: fig_front_fit(cases, catalogue, out), lambda: fig_hydrostatic(cases, catalogue, out),
+            lambda: fig_probes(cases, data_dirs, out), lambda: fig_cost(cases, catalogue, out),
+            lambda: fig_sweeps(cases, catalogue, out),
             lambda: fig_wall_loads(cases, out), lambda: fig_surface_probes(cases, out)]
     if not args.no_snapshots:
         jobs += [(lambda c=c: fig_snapshots(c, out)) for c in cases]

@@ -1,7 +1,7 @@
 #pragma once
 // The comparison tables: comparison.{md,csv,json} (one row per plugin) and, for a resolution study,
-// refinement.{md,csv} (one row per plugin x spacing). Column definitions and the legend live in
-// report.cpp next to each other so a new metric is added in one place (and in docs/metrics.md).
+// refinement.{md,csv} (one row per plugin x spacing), and a study's ranking.{md,csv,json}. Their
+// columns, legends and ranked metrics are rows of the figure catalogue (figure_catalogue.hpp).
 #include <filesystem>
 #include <string>
 #include <vector>

@@ -1,0 +1,134 @@
+// Table cells and renderings shared by comparison, refinement and ranking tables (table_format.hpp).
+#include "table_format.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "wallbench/driver/report.hpp"
+
+namespace wallbench::driver::table {
+
+std::string printf_number(const char* format, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
+std::string cell(const nlohmann::json* v, CellFormat format, bool full_precision) {
+  if (!v || v->is_null()) return full_precision ? "" : "–";
+  if (v->is_string()) return v->get<std::string>();
+  if (v->is_boolean()) return v->get<bool>() ? "true" : "false";
+  if (!v->is_number()) return v->dump();
+  const double x = v->get<double>();
+  if (!std::isfinite(x)) return x != x ? "nan" : (x > 0 ? "inf" : "-inf");
+  if (full_precision) {
+    if (v->is_number_integer()) return std::to_string(v->get<long long>());
+    return printf_number("%.9g", x);
+  }
+  switch (format) {
+    case CellFormat::Count:
+      return v->is_number_integer() ? std::to_string(v->get<long long>()) : printf_number("%.0f", x);
+    case CellFormat::Signed:
+      return x == 0.0 ? "0" : printf_number("%+.2e", x);
+    case CellFormat::Fixed:
+      return printf_number("%.3f", x);
+    case CellFormat::Seconds:
+      return x < 10 ? printf_number("%.2f", x) : printf_number("%.1f", x);
+    case CellFormat::Rate:
+      return format_number(x, 3);
+    case CellFormat::Megabytes:
+      return printf_number("%.0f", x);
+    case CellFormat::Text:
+      break;
+  }
+  return printf_number("%g", x);
+}
+
+std::string csv_escape(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += (c == '"') ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+std::string md_escape(const std::string& s) {
+  std::string out;
+  for (char c : s) out += (c == '|') ? std::string("\\|") : std::string(1, c);
+  return out;
+}
+
+bool row_has(const nlohmann::json& row, const std::string& pointer) {
+  if (pointer.empty()) return false;
+  const auto* v = find_value(row, pointer);
+  return v && !v->is_null();
+}
+
+bool any_row_has(const std::vector<nlohmann::json>& rows, const Figure& f) {
+  for (const auto& r : rows)
+    if (row_has(r, f.pointer) || row_has(r, f.paired_pointer)) return true;
+  return false;
+}
+
+std::vector<Figure> columns_of(Shown Figure::*table, const std::vector<nlohmann::json>& rows, bool symmetric) {
+  std::vector<Figure> cols;
+  for (const auto& f : expand_families(figure_catalogue(), rows)) {
+    const Shown rule = f.*table;
+    if (rule == Shown::Always || (rule == Shown::IfSymmetric && symmetric) || (rule == Shown::IfMeasured && any_row_has(rows, f)))
+      cols.push_back(f);
+  }
+  return cols;
+}
+
+void write_csv(const std::filesystem::path& file, const std::vector<Figure>& cols, const std::vector<nlohmann::json>& rows,
+               const std::vector<std::string>& extra_keys) {
+  std::ofstream out(file);
+  bool first = true;
+  for (const auto& c : cols) {
+    out << (first ? "" : ",") << c.name;
+    if (!c.paired_pointer.empty()) out << "," << c.paired_name;
+    first = false;
+  }
+  for (const auto& k : extra_keys) out << "," << k;
+  out << "\n";
+  for (const auto& r : rows) {
+    first = true;
+    for (const auto& c : cols) {
+      out << (first ? "" : ",") << csv_escape(cell(find_value(r, c.pointer), c.format, true));
+      if (!c.paired_pointer.empty()) out << "," << csv_escape(cell(find_value(r, c.paired_pointer), c.format, true));
+      first = false;
+    }
+    for (const auto& k : extra_keys) out << "," << csv_escape(cell(find_value(r, "/driver/" + k), CellFormat::Text, true));
+    out << "\n";
+  }
+}
+
+std::string markdown(const std::vector<Figure>& cols, const std::vector<nlohmann::json>& rows) {
+  std::ostringstream md;
+  md << "|";
+  for (const auto& c : cols) md << " " << md_escape(c.header) << " |";
+  md << "\n|";
+  for (const auto& c : cols) md << (c.format == CellFormat::Text ? ":---|" : "---:|");
+  md << "\n";
+  for (const auto& r : rows) {
+    md << "|";
+    for (const auto& c : cols) {
+      std::string text = cell(find_value(r, c.pointer), c.format, false);
+      if (!c.paired_pointer.empty()) text += " / " + cell(find_value(r, c.paired_pointer), c.format, false);
+      md << " " << md_escape(text) << " |";
+    }
+    md << "\n";
+  }
+  return md.str();
+}
+
+std::string legend(const std::vector<Figure>& cols) {
+  std::ostringstream md;
+  md << "\nLegend (definitions: docs/metrics.md):\n\n";
+  for (const auto& c : cols) md << "- **" << c.header << "**: " << c.legend << "\n";
+  md << "- **–**: not measured (the run did not produce the figure, e.g. it timed out or crashed)\n";
+  return md.str();
+}
+
+}  // namespace wallbench::driver::table
