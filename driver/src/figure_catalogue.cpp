@@ -327,7 +327,7 @@ std::vector<Figure> rows() {
        .pointer = "/validation/surge_front/rms_error_Z",
        .unit = "1",
        .header = "front rms",
-       .legend = "RMS of Z_sim - Z_M&M, Z = x_front/a, over the Martin & Moyce points with T = t√(n²g/a) ≤ T_max, "
+       .legend = "RMS of Z_sim - Z_M&M, Z = (x_front - x0)/a, over the Martin & Moyce points with T = t√(n²g/a) ≤ T_max, "
                  "no time shift (1)",
        .section = "Surge front and residual column",
        .format = CF::Fixed,
@@ -999,22 +999,30 @@ double figure_value(const nlohmann::json& row, const std::string& name) {
   }
 }
 
+// Consecutive rows of one family are expanded member by member (P1's figures, then P3's), so a
+// table keeps each probe's or body's columns together.
 std::vector<Figure> expand_families(const std::vector<Figure>& figures, const std::vector<nlohmann::json>& rows) {
   std::vector<Figure> out;
-  for (const auto& f : figures) {
+  for (std::size_t i = 0; i < figures.size();) {
+    const Figure& f = figures[i];
     if (!f.family()) {
       out.push_back(f);
+      ++i;
       continue;
     }
+    std::size_t end = i + 1;
+    while (end < figures.size() && figures[end].family() && figures[end].family_object() == f.family_object()) ++end;
     std::vector<std::string> keys;  // sorted, as the summaries' objects are
+    const nlohmann::json::json_pointer object(f.family_object());
     for (const auto& r : rows) {
-      const nlohmann::json::json_pointer p(f.family_object());
-      if (!r.is_object() || !r.contains(p) || !r.at(p).is_object()) continue;
-      for (auto it = r.at(p).begin(); it != r.at(p).end(); ++it)
+      if (!r.is_object() || !r.contains(object) || !r.at(object).is_object()) continue;
+      for (auto it = r.at(object).begin(); it != r.at(object).end(); ++it)
         if (std::find(keys.begin(), keys.end(), it.key()) == keys.end()) keys.push_back(it.key());
     }
     std::sort(keys.begin(), keys.end());
-    for (const auto& k : keys) out.push_back(f.member(k));
+    for (const auto& k : keys)
+      for (std::size_t j = i; j < end; ++j) out.push_back(figures[j].member(k));
+    i = end;
   }
   return out;
 }
