@@ -227,24 +227,44 @@ void SensorSampler::close_window() {
 namespace {
 using Curve = std::vector<std::pair<double, double>>;
 
-// The first-peak rule on a curve sorted by T.
-void first_peak(const Curve& c, const std::array<double, 2>& window, double& peak, double& peak_T) {
-  peak = peak_T = NAN;
-  double arrival = NAN;
+// The first impact on a curve sorted by T: its arrival, its peak (the first-peak rule) and its impulse.
+struct FirstImpact {
+  double arrival_T = NAN, peak = NAN, peak_T = NAN, impulse = NAN;
+};
+
+// ∫ y dT of the piecewise-linear curve over [a, b]; NaN when the curve does not reach b.
+double integral_over(const Curve& c, double a, double b) {
+  if (c.empty() || c.back().first < b) return NAN;
+  double sum = 0.0;
+  for (std::size_t k = 0; k + 1 < c.size(); ++k) {
+    const auto [t0, y0] = c[k];
+    const auto [t1, y1] = c[k + 1];
+    const double lo = std::max(t0, a), hi = std::min(t1, b);
+    if (!(hi > lo) || !(t1 > t0)) continue;
+    const auto at = [&](double t) { return y0 + (t - t0) / (t1 - t0) * (y1 - y0); };
+    sum += 0.5 * (at(lo) + at(hi)) * (hi - lo);
+  }
+  return sum;
+}
+
+FirstImpact first_impact(const Curve& c, const std::array<double, 2>& window) {
+  FirstImpact f;
   for (const auto& [T, y] : c)
     if (T >= window[0] && T <= window[1] && y > kArrivalThreshold) {
-      arrival = T;
+      f.arrival_T = T;
       break;
     }
-  if (!std::isfinite(arrival)) return;
+  if (!std::isfinite(f.arrival_T)) return f;
   for (const auto& [T, y] : c) {
-    if (T < arrival) continue;
-    if (T > arrival + kFirstPeakSpan) break;
-    if (!std::isfinite(peak) || y > peak) {
-      peak = y;
-      peak_T = T;
+    if (T < f.arrival_T) continue;
+    if (T > f.arrival_T + kFirstPeakSpan) break;
+    if (!std::isfinite(f.peak) || y > f.peak) {
+      f.peak = y;
+      f.peak_T = T;
     }
   }
+  f.impulse = integral_over(c, f.arrival_T, f.arrival_T + kFirstPeakSpan);
+  return f;
 }
 }  // namespace
 
@@ -280,12 +300,20 @@ SensorScore score_sensor(const std::vector<SensorSample>& samples, const std::ve
     if (s.points > 0) s.rms_error_over_rhogH = std::sqrt(sum2 / s.points);
   }
 
-  first_peak(sim, window_T, s.first_peak_p_over_rhogH, s.first_peak_T);
+  const FirstImpact mine = first_impact(sim, window_T);
+  s.first_arrival_T = mine.arrival_T;
+  s.first_peak_p_over_rhogH = mine.peak;
+  s.first_peak_T = mine.peak_T;
+  s.first_impulse = mine.impulse;
   Curve ref;
   for (const auto& pt : reference)
     if (std::isfinite(pt.first) && std::isfinite(pt.second)) ref.push_back(pt);
   std::stable_sort(ref.begin(), ref.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  first_peak(ref, window_T, s.reference_first_peak_p_over_rhogH, s.reference_first_peak_T);
+  const FirstImpact theirs = first_impact(ref, window_T);
+  s.reference_first_arrival_T = theirs.arrival_T;
+  s.reference_first_peak_p_over_rhogH = theirs.peak;
+  s.reference_first_peak_T = theirs.peak_T;
+  s.reference_first_impulse = theirs.impulse;
   return s;
 }
 
@@ -297,6 +325,10 @@ json to_json(const SensorScore& s) {
           {"first_peak_T", finite_or_null(s.first_peak_T)},
           {"reference_first_peak_p_over_rhogH", finite_or_null(s.reference_first_peak_p_over_rhogH)},
           {"reference_first_peak_T", finite_or_null(s.reference_first_peak_T)},
+          {"first_arrival_T", finite_or_null(s.first_arrival_T)},
+          {"reference_first_arrival_T", finite_or_null(s.reference_first_arrival_T)},
+          {"first_impulse", finite_or_null(s.first_impulse)},
+          {"reference_first_impulse", finite_or_null(s.reference_first_impulse)},
           {"max_p_over_rhogH", finite_or_null(s.max_p_over_rhogH)}};
 }
 

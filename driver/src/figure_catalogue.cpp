@@ -802,6 +802,29 @@ std::vector<Figure> rows() {
        .scenarios = kProbes,
        .paired_name = "probe_{probe}_reference_first_peak_T",
        .paired_pointer = "/validation/probes/{probe}/reference_first_peak_T"},
+      {.name = "probe_{probe}_first_impulse",
+       .pointer = "/validation/probes/{probe}/first_impulse",
+       .unit = "1",
+       .header = "{probe} impulse sim / exp",
+       .legend = "impulse of the first impact at probe {probe}: ∫ p/(ρgH) dT over the first peak's window [T_a, T_a + 0.5] "
+                 "= I/(ρ H √(gH)), I = ∫ p dt; simulation / experiment (the same rule for both) (1)",
+       .section = "Pressure probes",
+       .format = CF::Fixed,
+       .scenarios = kProbes,
+       .paired_name = "probe_{probe}_reference_first_impulse",
+       .paired_pointer = "/validation/probes/{probe}/reference_first_impulse"},
+      {.name = "probe_{probe}_first_arrival_T",
+       .pointer = "/validation/probes/{probe}/first_arrival_T",
+       .unit = "1",
+       .header = "{probe} arrival T sim / exp",
+       .legend = "T = t√(g/H) of the first impact's arrival at probe {probe}, the first T in the window with p/(ρgH) > 0.1; "
+                 "simulation / experiment (1)",
+       .section = "Pressure probes",
+       .format = CF::Fixed,
+       .comparison = Shown::Never,
+       .scenarios = kProbes,
+       .paired_name = "probe_{probe}_reference_first_arrival_T",
+       .paired_pointer = "/validation/probes/{probe}/reference_first_arrival_T"},
       {.name = "probe_{probe}_max_p_over_rhogH",
        .pointer = "/validation/probes/{probe}/max_p_over_rhogH",
        .unit = "1",
@@ -872,7 +895,6 @@ std::vector<Context> context_rows() {
       {"/validation/surge_front/reference", "the reference's citation"},
       {"/validation/surge_front/reference_file", "the reference data file"},
       {"/validation/surge_front/window_T", "the compared window in T, an input"},
-      {"/validation/surge_front/slope_dZdT_reference", "the reference's front speed, shown beside surge_front_slope_dZdT"},
       {"/validation/residual_height/points", "how many reference points were compared"},
       {"/validation/residual_height/reference", "the reference's citation"},
       {"/validation/residual_height/tau_max", "the last compared τ, an input"},
@@ -913,8 +935,6 @@ std::vector<Context> context_rows() {
       {"/validation/probes/{probe}/reference", "the reference's citation"},
       {"/validation/probes/{probe}/rhogH_pa", "ρ g H, the pressure scale"},
       {"/validation/probes/{probe}/window_T", "the impact window in T, an input"},
-      {"/validation/probes/{probe}/reference_first_peak_p_over_rhogH", "the experiment's first peak, shown beside the simulation's"},
-      {"/validation/probes/{probe}/reference_first_peak_T", "the experiment's first-peak time, shown beside the simulation's"},
   };
 }
 
@@ -1027,9 +1047,10 @@ std::vector<Figure> expand_families(const std::vector<Figure>& figures, const st
   return out;
 }
 
+// A paired figure (the reference beside the simulation) is named by its row.
 bool names_a_figure(const std::string& pointer) {
   for (const auto& f : figure_catalogue())
-    if (pointer_matches(f.pointer, pointer)) return true;
+    if (pointer_matches(f.pointer, pointer) || (!f.paired_pointer.empty() && pointer_matches(f.paired_pointer, pointer))) return true;
   return false;
 }
 

@@ -441,7 +441,7 @@ TEST(Compare, ValidationColumnsFollowTheScenario) {
     const std::string csv = slurp(out / "comparison.csv");
     EXPECT_NE(csv.find(",probe_P1_rms_error_over_rhogH,probe_P1_first_peak_p_over_rhogH,"
                        "probe_P1_reference_first_peak_p_over_rhogH,probe_P1_first_peak_T,probe_P1_reference_first_peak_T,"
-                       "probe_P1_max_p_over_rhogH,"),
+                       "probe_P1_first_impulse,probe_P1_reference_first_impulse,probe_P1_max_p_over_rhogH,"),
               std::string::npos)
         << csv;
     EXPECT_NE(csv.find(",n_used,"), std::string::npos) << "catenary_2np fitted a well to the box: " << csv;

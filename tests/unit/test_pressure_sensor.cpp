@@ -349,8 +349,34 @@ TEST(SensorScoreTest, ArrivalIsSearchedInsideTheWindowAndUndefinedIsNull) {
   EXPECT_EQ(j.at("points"), 0);
   EXPECT_EQ(j.at("window_T"), json::array({2.0, 7.0}));
   EXPECT_DOUBLE_EQ(j.at("reference_first_peak_T").get<double>(), 2.55);
-  EXPECT_EQ(j.size(), 8u);
+  EXPECT_EQ(j.size(), 12u);
   EXPECT_TRUE(to_json(score_sensor({}, ref, kRhoGH, kSqrtGH, {-INFINITY, INFINITY})).at("window_T")[0].is_null());
+}
+
+// A triangle pulse 0 → 2 → 0 over T ∈ [1, 1.2], sampled every 0.01: it first exceeds 0.1 at
+// T_a = 1.01 (y = 0.2), and its impulse over [T_a, T_a + 0.5] is the triangle's area 0.2 less the
+// sliver before T_a, ½·0.01·0.2: 0.199 exactly for a curve linear between its samples. The reference
+// is the same pulse 0.5 later; a record that ends inside the window has no impulse.
+TEST(SensorScoreTest, FirstImpulseIsThePulsesAreaOverTheFirstPeaksWindow) {
+  const auto pulse = [](double T) { return T < 1.0 || T > 1.2 ? 0.0 : 2.0 - 20.0 * std::fabs(T - 1.1); };
+  std::vector<SensorSample> signal, cut;
+  std::vector<std::pair<double, double>> ref;
+  for (int k = 0; k <= 300; ++k) {
+    const double T = 0.01 * k;
+    signal.push_back({T / kSqrtGH, pulse(T) * kRhoGH});
+    if (T <= 1.3) cut.push_back(signal.back());
+    ref.emplace_back(T + 0.5, pulse(T));
+  }
+  const auto sc = score_sensor(signal, ref, kRhoGH, kSqrtGH, {0.0, 5.0});
+  EXPECT_NEAR(sc.first_arrival_T, 1.01, 1e-12);
+  EXPECT_NEAR(sc.first_impulse, 0.199, 1e-12);
+  EXPECT_NEAR(sc.first_peak_p_over_rhogH, 2.0, 1e-12);
+  EXPECT_NEAR(sc.reference_first_arrival_T, 1.51, 1e-12);
+  EXPECT_NEAR(sc.reference_first_impulse, 0.199, 1e-12);
+  const auto short_record = score_sensor(cut, ref, kRhoGH, kSqrtGH, {0.0, 5.0});
+  EXPECT_NEAR(short_record.first_arrival_T, 1.01, 1e-12);
+  EXPECT_TRUE(std::isnan(short_record.first_impulse));
+  EXPECT_TRUE(to_json(short_record).at("first_impulse").is_null());
 }
 
 // ---- parser ----

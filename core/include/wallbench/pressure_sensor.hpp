@@ -146,6 +146,13 @@ struct SensorScore {
   double first_peak_T = NAN;
   double reference_first_peak_p_over_rhogH = NAN;
   double reference_first_peak_T = NAN;
+  // The first impact's arrival T_a and its impulse ∫ y dT over [T_a, T_a + kFirstPeakSpan] (the
+  // window of the first peak), simulation and reference alike: figures of an impact that a single
+  // sample's peak is not (Lobovský et al. 2014 report impulses beside peaks).
+  double first_arrival_T = NAN;
+  double reference_first_arrival_T = NAN;
+  double first_impulse = NAN;
+  double reference_first_impulse = NAN;
   double max_p_over_rhogH = NAN;  // simulation's largest sample over the whole record
 };
 
@@ -158,12 +165,15 @@ inline constexpr double kFirstPeakSpan = 0.5;     // the first peak is searched 
 //  First peak (the same rule for both curves, points taken in T order): the arrival T_a is the first
 //  T ≥ window_T[0] (and ≤ window_T[1]) with y > kArrivalThreshold; the first peak is the largest y
 //  over T ∈ [T_a, T_a + kFirstPeakSpan], with its T (the earliest if tied). NaN when there is no arrival.
+//  First impulse: ∫ y dT of the curve, linear between its points, over [T_a, T_a + kFirstPeakSpan]:
+//  I/(ρ H √(g H)) for the pressure impulse I = ∫ p dt. NaN when the curve ends inside that window.
 //  max_p_over_rhogH: largest finite y over all samples. NaN wherever undefined.
 SensorScore score_sensor(const std::vector<SensorSample>& samples, const std::vector<std::pair<double, double>>& reference, double rho_g_H,
                          double sqrt_g_over_H, std::array<double, 2> window_T);
 
 // Keys: rms_error_over_rhogH, points, window_T, first_peak_p_over_rhogH, first_peak_T,
-// reference_first_peak_p_over_rhogH, reference_first_peak_T, max_p_over_rhogH (NaN/inf → null).
+// reference_first_peak_p_over_rhogH, reference_first_peak_T, first_arrival_T,
+// reference_first_arrival_T, first_impulse, reference_first_impulse, max_p_over_rhogH (NaN/inf → null).
 nlohmann::json to_json(const SensorScore& score);
 
 }  // namespace wallbench
