@@ -190,40 +190,86 @@ StopSignalGuard::~StopSignalGuard() {
   sigaction(SIGTERM, &old_term_, nullptr);
 }
 
-std::vector<CaseResult> LocalProcessScheduler::run(const std::vector<CaseSpec>& cases, const ProgressFn& progress, RemoteSlots* remote,
-                                                   const std::function<void()>& tick) {
-  // The children die with the driver, even a SIGKILLed one (`wallbench run` asks the kernel for
-  // it when it sees this variable): a lost job leaves no orphan writing into the folder that
-  // `compare --resume` picks up.
-  ::setenv(kDriverPidVariable, std::to_string(::getpid()).c_str(), 1);
-  std::vector<CaseResult> results(cases.size());
-  for (std::size_t i = 0; i < cases.size(); ++i) results[i].spec = cases[i];
-  std::map<pid_t, Running> running;
-  std::size_t next = 0, done = 0;
-  const int jobs = std::max(1, jobs_);
-  // Longest first (particle-steps estimate), so the last case to finish is not a long one started
-  // late; equal estimates keep their order.
-  std::vector<std::size_t> order(cases.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cases[a].estimate > cases[b].estimate; });
-  bool remote_interrupted = false;
-  Clock::time_point stop_seen{};
+namespace {
 
-  auto finish = [&](Running& job, int wstatus) {
-    CaseResult& r = results[job.index];
-    r.elapsed_s = seconds_since(job.start);
-    if (g_stop_signal && job.stopping && !job.timed_out) {
-      r.status = "interrupted";
-      r.note = "stopped by signal " + std::to_string(static_cast<int>(g_stop_signal));
-    } else {
-      classify(r, wstatus, job.timed_out);
+void signal_job(const Running& job, int sig) {
+  if (::kill(-job.pid, sig) != 0) ::kill(job.pid, sig);
+}
+
+// One call of LocalProcessScheduler::run: the queue (longest first), the children running now, the
+// remote slots, and every case's result. Each turn of the loop hands out cases, collects what
+// ended, and enforces the time limits; nothing in it blocks, so a stop signal is seen at once.
+class Dispatch {
+ public:
+  Dispatch(const std::string& exe, int jobs, const std::vector<CaseSpec>& cases, const ProgressFn& progress, RemoteSlots* remote)
+      : exe_(exe), jobs_(std::max(1, jobs)), cases_(cases), progress_(progress), remote_(remote), results_(cases.size()) {
+    for (std::size_t i = 0; i < cases.size(); ++i) results_[i].spec = cases[i];
+    // Longest first (particle-steps estimate), so the last case to finish is not a long one started
+    // late; equal estimates keep their order.
+    order_.resize(cases.size());
+    for (std::size_t i = 0; i < order_.size(); ++i) order_[i] = i;
+    std::stable_sort(order_.begin(), order_.end(), [&](std::size_t a, std::size_t b) { return cases[a].estimate > cases[b].estimate; });
+  }
+
+  std::vector<CaseResult> run(const std::function<void()>& tick) {
+    while (next_ < cases_.size() || !running_.empty() || (remote_ && remote_->busy() > 0)) {
+      if (tick) tick();
+      if (g_stop_signal && stop_everything()) break;
+      hand_out();
+      if (remote_) collect_remote();
+      if (reap_one()) continue;
+      enforce_time_limits();
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
-    ++done;
-    if (progress && r.finished()) progress(r, done, cases.size());
-  };
+    return std::move(results_);
+  }
 
-  auto start = [&](std::size_t i) {
-    CaseResult& r = results[i];
+ private:
+  void report(const CaseResult& r) {
+    ++done_;
+    if (progress_ && r.finished()) progress_(r, done_, cases_.size());
+  }
+
+  // SIGTERM to every child now, SIGKILL for whoever is left after the grace period (enforce_time_limits).
+  // True when only unanswering remote slots are left: their cases stay "interrupted".
+  bool stop_everything() {
+    for (auto& [pid, job] : running_) {
+      if (!job.stopping) {
+        signal_job(job, SIGTERM);
+        job.stopping = true;
+        job.term_sent = Clock::now();
+      }
+    }
+    next_ = cases_.size();  // start nothing more; their results stay "interrupted"
+    if (remote_ && !remote_interrupted_) {
+      remote_->interrupt();
+      remote_interrupted_ = true;
+      stop_seen_ = Clock::now();
+    }
+    return remote_ && running_.empty() && seconds_since(stop_seen_) > 3 * kGraceSeconds;
+  }
+
+  // The remote slots first: the longest cases go to the ranks that do nothing else.
+  void hand_out() {
+    if (remote_)
+      while (!g_stop_signal && next_ < cases_.size() && remote_->offer(order_[next_], cases_[order_[next_]])) ++next_;
+    while (!g_stop_signal && next_ < cases_.size() && static_cast<int>(running_.size()) < jobs_) start(order_[next_++]);
+  }
+
+  void collect_remote() {
+    for (auto& [i, r] : remote_->collect()) {
+      if (i >= results_.size()) continue;
+      r.spec = results_[i].spec;
+      // The figures do not travel: the rank wrote them into the case's folder (a shared file system).
+      if (r.finished()) r.summary = read_summary(r.spec.out_dir);
+      results_[i] = std::move(r);
+      report(results_[i]);
+    }
+    if (next_ >= cases_.size()) remote_->release_idle();  // idempotent: each idle slot is told once
+  }
+
+  void start(std::size_t i) {
+    CaseResult& r = results_[i];
     std::error_code ec;
     if (!r.spec.resume) std::filesystem::remove_all(r.spec.out_dir, ec);  // no stale summary from an earlier compare
     std::filesystem::create_directories(r.spec.out_dir, ec);
@@ -241,73 +287,49 @@ std::vector<CaseResult> LocalProcessScheduler::run(const std::vector<CaseSpec>& 
     if (rc != 0) {
       r.status = "failed";
       r.note = std::string("could not start ") + exe_ + ": " + std::strerror(rc);
-      ++done;
-      if (progress) progress(r, done, cases.size());
+      report(r);
       return;
     }
     Running job{};
     job.index = i;
     job.pid = pid;
     job.start = Clock::now();
-    running.emplace(pid, job);
-  };
+    running_.emplace(pid, job);
+  }
 
-  auto signal_job = [](Running& job, int sig) {
-    if (::kill(-job.pid, sig) != 0) ::kill(job.pid, sig);
-  };
-
-  while (next < cases.size() || !running.empty() || (remote && remote->busy() > 0)) {
-    if (tick) tick();
-    if (g_stop_signal) {
-      // Stop everything: SIGTERM now, SIGKILL for whoever is left after the grace period.
-      for (auto& [pid, job] : running) {
-        if (!job.stopping) {
-          signal_job(job, SIGTERM);
-          job.stopping = true;
-          job.term_sent = Clock::now();
-        }
-      }
-      next = cases.size();  // start nothing more; their results stay "interrupted"
-      if (remote && !remote_interrupted) {
-        remote->interrupt();
-        remote_interrupted = true;
-        stop_seen = Clock::now();
-      }
-      // A remote slot that does not answer (its rank is gone) leaves its case "interrupted".
-      if (remote && running.empty() && seconds_since(stop_seen) > 3 * kGraceSeconds) break;
-    }
-    // The remote slots first: the longest cases go to the ranks that do nothing else.
-    if (remote)
-      while (!g_stop_signal && next < cases.size() && remote->offer(order[next], cases[order[next]])) ++next;
-    while (!g_stop_signal && next < cases.size() && static_cast<int>(running.size()) < jobs) start(order[next++]);
-    if (remote) {
-      for (auto& [i, r] : remote->collect()) {
-        if (i >= results.size()) continue;
-        r.spec = results[i].spec;
-        // The figures do not travel: the rank wrote them into the case's folder (a shared file system).
-        if (r.finished()) r.summary = read_summary(r.spec.out_dir);
-        results[i] = std::move(r);
-        ++done;
-        if (progress && results[i].finished()) progress(results[i], done, cases.size());
-      }
-      if (next >= cases.size()) remote->release_idle();  // idempotent: each idle slot is told once
-    }
-
+  // A child that ended: its result; true when there was one (the loop then looks again at once).
+  bool reap_one() {
     int wstatus = 0;
-    pid_t pid = ::waitpid(-1, &wstatus, WNOHANG);
+    const pid_t pid = ::waitpid(-1, &wstatus, WNOHANG);
     if (pid > 0) {
-      auto it = running.find(pid);
-      if (it != running.end()) {
+      auto it = running_.find(pid);
+      if (it != running_.end()) {
         finish(it->second, wstatus);
-        running.erase(it);
+        running_.erase(it);
       }
-      continue;
+      return true;
     }
-    if (pid < 0 && errno == ECHILD && !running.empty()) running.clear();  // should not happen
+    if (pid < 0 && errno == ECHILD && !running_.empty()) running_.clear();  // should not happen
+    return false;
+  }
 
-    for (auto& [p, job] : running) {
-      if (!job.stopping && job.index < results.size() && results[job.index].spec.timeout_s > 0 &&
-          seconds_since(job.start) > results[job.index].spec.timeout_s) {
+  void finish(const Running& job, int wstatus) {
+    CaseResult& r = results_[job.index];
+    r.elapsed_s = seconds_since(job.start);
+    if (g_stop_signal && job.stopping && !job.timed_out) {
+      r.status = "interrupted";
+      r.note = "stopped by signal " + std::to_string(static_cast<int>(g_stop_signal));
+    } else {
+      classify(r, wstatus, job.timed_out);
+    }
+    report(r);
+  }
+
+  // --case-timeout: SIGTERM when a case's time is up; SIGKILL when a stopped child outlives the grace.
+  void enforce_time_limits() {
+    for (auto& [p, job] : running_) {
+      const double limit = results_[job.index].spec.timeout_s;
+      if (!job.stopping && limit > 0 && seconds_since(job.start) > limit) {
         job.timed_out = true;
         job.stopping = true;
         job.term_sent = Clock::now();
@@ -316,9 +338,30 @@ std::vector<CaseResult> LocalProcessScheduler::run(const std::vector<CaseSpec>& 
         signal_job(job, SIGKILL);
       }
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  return results;
+
+  const std::string& exe_;
+  const int jobs_;
+  const std::vector<CaseSpec>& cases_;
+  const ProgressFn& progress_;
+  RemoteSlots* remote_;
+  std::vector<CaseResult> results_;
+  std::vector<std::size_t> order_;
+  std::map<pid_t, Running> running_;
+  std::size_t next_ = 0, done_ = 0;
+  bool remote_interrupted_ = false;
+  Clock::time_point stop_seen_{};
+};
+
+}  // namespace
+
+std::vector<CaseResult> LocalProcessScheduler::run(const std::vector<CaseSpec>& cases, const ProgressFn& progress, RemoteSlots* remote,
+                                                   const std::function<void()>& tick) {
+  // The children die with the driver, even a SIGKILLed one (`wallbench run` asks the kernel for
+  // it when it sees this variable): a lost job leaves no orphan writing into the folder that
+  // `compare --resume` picks up.
+  ::setenv(kDriverPidVariable, std::to_string(::getpid()).c_str(), 1);
+  return Dispatch(exe_, jobs_, cases, progress, remote).run(tick);
 }
 
 CapturedRun run_capture(const std::string& exe, const std::vector<std::string>& args) {

@@ -130,6 +130,33 @@ TEST(Compare, MissingScenarioIsBadInput) {
   EXPECT_NE(r.err.find("nope.json: cannot open the scenario file: it does not exist"), std::string::npos) << r.err;
 }
 
+TEST(Compare, TheCompareBlockIsCheckedLikeEveryOtherKey) {
+  // The driver owns the scenario's "compare" object: an unknown key or a wrong type there is bad
+  // input with the file and the JSON path, before anything runs.
+  const fs::path dir = scratch("compare_block");
+  json scenario = json::parse(std::ifstream(kDamBreak), nullptr, true, /*ignore_comments=*/true);
+  const std::vector<std::pair<json, std::vector<std::string>>> cases = {
+      {{{"case_timeout_s", 60}, {"bogus", 1}},
+       {"scenario.json: /compare/bogus", "unknown key", "known keys here: boundaries, case_timeout_s, refine"}},
+      {{{"case_timeout_s", "long"}}, {"scenario.json: /compare/case_timeout_s", "must be a number"}},
+      {{{"boundaries", {"dynamic", 3}}}, {"scenario.json: /compare/boundaries/1", "must be a plugin name"}},
+      {{{"refine", {0.04, -0.02}}}, {"scenario.json: /compare/refine", "positive spacings"}},
+      {json::array(), {"scenario.json: /compare", "must be a JSON object"}},
+  };
+  for (const auto& [block, expected] : cases) {
+    scenario["compare"] = block;
+    const fs::path file = dir / "scenario.json";
+    std::ofstream(file) << scenario.dump(2);
+    const Result r =
+        wallbench(concat({"compare", file.string(), "--boundaries", "dynamic", "--out", (dir / "out").string(), "--no-plots"}, kTiny), dir);
+    EXPECT_EQ(r.code, 2) << block.dump() << ": " << r.err;
+    for (const auto& e : expected) EXPECT_NE(r.err.find(e), std::string::npos) << block.dump() << " lacks '" << e << "': " << r.err;
+    EXPECT_NE(r.err.find("(fix: "), std::string::npos) << r.err;
+    EXPECT_EQ(count_lines(r.err), 1u) << "one message: " << r.err;
+    EXPECT_FALSE(fs::exists(dir / "out")) << "nothing runs on bad input";
+  }
+}
+
 TEST(Compare, BadBaselineIsBadInput) {
   const fs::path dir = scratch("badbaseline");
   // Each bad baseline, and what the message must name. Nothing may run: the file is read first.

@@ -90,10 +90,13 @@ std::size_t count_of(const std::string& text, const std::string& what) {
 }
 
 // A run bounded in time: `timeout` kills a hang after 60 s (exit 124) so that it fails here instead
-// of blocking the suite; the largest case is refused in well under a second.
-test::CommandResult run(const fs::path& scenario, const fs::path& out, const std::vector<std::string>& args) {
-  std::string command =
-      "timeout -k 5 60 " + quoted(test::wallbench_cli()) + " run " + quoted(scenario.string()) + " --quiet --out " + quoted(out.string());
+// of blocking the suite; the largest case is refused in well under a second. `compare` reads the
+// keys that are the driver's own (the scenario's "compare" object).
+test::CommandResult run(const fs::path& scenario, const fs::path& out, const std::vector<std::string>& args,
+                        const std::string& subcommand = "run") {
+  const std::string options = subcommand == "compare" ? " --no-plots --out " : " --quiet --out ";
+  std::string command = "timeout -k 5 60 " + quoted(test::wallbench_cli()) + " " + subcommand + " " + quoted(scenario.string()) + options +
+                        quoted(out.string());
   for (const auto& a : args) command += " " + quoted(a);
   return test::run_command(command);
 }
@@ -141,7 +144,8 @@ TEST_P(HostileCorpus, IsRefusedWithOneMessageNamingThePathAndExitCode2) {
   std::vector<std::string> args;
   for (const auto& a : spec.value("args", json::array())) args.push_back(c.fill(a.get<std::string>()));
 
-  const auto r = run(file, out, args);
+  const std::string subcommand = spec.value("command", "run");
+  const auto r = run(file, out, args, subcommand);
   const std::string why = name + " (" + spec.value("why", "") + "): ";
   ASSERT_NE(r.exit_code, 124) << why << "hung: killed after 60 s\n" << r.output;
   ASSERT_LT(r.exit_code, 128) << why << "crashed with signal " << r.exit_code - 128 << "\n" << r.output;
@@ -157,7 +161,8 @@ TEST_P(HostileCorpus, IsRefusedWithOneMessageNamingThePathAndExitCode2) {
   EXPECT_NE(r.output.find("(fix: "), std::string::npos) << why << "says no fix:\n" << r.output;
 
   // One message, one line, the host's own words (no exception text of a library leaking through).
-  EXPECT_EQ(count_of(r.output, "error:"), 1u) << why << r.output;
+  // (`run` says "wallbench: error: ...", `compare` "wallbench compare: ...")
+  EXPECT_EQ(count_of(r.output, subcommand == "compare" ? "wallbench compare: " : "error:"), 1u) << why << r.output;
   EXPECT_EQ(count_of(r.output, "\n"), 1u) << why << r.output;
   EXPECT_EQ(r.output.find("json.exception"), std::string::npos) << why << r.output;
   EXPECT_EQ(r.output.find("terminate called"), std::string::npos) << why << r.output;
