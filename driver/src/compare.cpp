@@ -14,6 +14,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -105,13 +106,17 @@ Study plan_study(const CompareOptions& o, const std::vector<Sweep>& sweeps) {
   const fs::path first = fs::absolute(o.scenarios.front());
   study.out_dir =
       fs::absolute(o.out.empty() ? (fs::path("results") / (study.several ? fs::path("study") : first.stem())) : fs::path(o.out));
-  const PluginCatalogue plugins = PluginCatalogue::discover(o.plugin_paths);
+  // Found once, after the first scenario is read: a scenario that cannot be read is told first.
+  std::optional<PluginCatalogue> plugins;
   for (const auto& file : o.scenarios) {
     const fs::path stem = fs::path(file).stem();
     for (const auto& p : study.plans)
       if (p.path.stem() == stem)
         throw InputError(file, "has the same file name as " + p.file + ": their folders in the study would be one", "rename one of them");
-    study.plans.push_back(plan_scenario(o, file, study.several ? study.out_dir / stem : study.out_dir, plugins, sweeps));
+    ScenarioPlan plan = read_scenario_plan(o, file, study.several ? study.out_dir / stem : study.out_dir);
+    if (!plugins) plugins = PluginCatalogue::discover(o.plugin_paths);
+    plan_cases(plan, o, *plugins, sweeps);
+    study.plans.push_back(std::move(plan));
   }
   return study;
 }

@@ -262,8 +262,7 @@ CaseSpec PlannedCase::to_run() const {
   return s;
 }
 
-ScenarioPlan plan_scenario(const CompareOptions& o, const std::string& file, const fs::path& out_dir, const PluginCatalogue& discovered,
-                           const std::vector<Sweep>& sweeps) {
+ScenarioPlan read_scenario_plan(const CompareOptions& o, const std::string& file, const fs::path& out_dir) {
   ScenarioPlan plan;
   plan.file = file;
   plan.path = fs::absolute(file);
@@ -276,14 +275,16 @@ ScenarioPlan plan_scenario(const CompareOptions& o, const std::string& file, con
   plan.dx = number_at(plan.document, "/resolution/dx", 0.0);
   plan.t_end = number_at(plan.document, "/time/end", 0.0);
   plan.symmetric = plan.document.value("symmetric", false);
+  return plan;
+}
 
-  const PluginCatalogue plugins = discovered.with_scenario_libraries(plan.document, plan.path, file);
+void plan_cases(ScenarioPlan& plan, const CompareOptions& o, const PluginCatalogue& discovered, const std::vector<Sweep>& sweeps) {
+  const PluginCatalogue plugins = discovered.with_scenario_libraries(plan.document, plan.path, plan.file);
   select_boundaries(plan, o, plugins);
   ScenarioVariants variants(plan.path, plan.selected.front());
   check_sweeps(plan, o, sweeps, plugins, variants);
   plan.refine_dx = refinement_spacings(plan, o);
   add_cases(plan, o, sweeps, plugins, variants);
-  return plan;
 }
 
 }  // namespace wallbench::driver

@@ -46,9 +46,14 @@ struct ScenarioPlan {
   std::vector<PlannedCase> cases;     // level 0 first, then each finer spacing
 };
 
-// Plans `file` into `out_dir`. Throws InputError for bad input: the scenario file, its compare
-// keys, an unknown boundary, a sweep that applies to no plugin or makes no valid scenario.
-ScenarioPlan plan_scenario(const CompareOptions& o, const std::string& file, const std::filesystem::path& out_dir,
-                           const PluginCatalogue& discovered, const std::vector<Sweep>& sweeps);
+// Reads `file` (the one reading of the scenario in the driver) and its compare keys into a plan
+// whose cases go to `out_dir`. Throws InputError for a scenario that cannot be read or a bad
+// compare key.
+ScenarioPlan read_scenario_plan(const CompareOptions& o, const std::string& file, const std::filesystem::path& out_dir);
+
+// Chooses the plugins and spacings and plans the cases of `plan`. Throws InputError for an
+// unknown boundary, a scenario plugin library that does not load, a sweep that applies to no
+// plugin or makes no valid scenario, a resolution study without a spacing.
+void plan_cases(ScenarioPlan& plan, const CompareOptions& o, const PluginCatalogue& discovered, const std::vector<Sweep>& sweeps);
 
 }  // namespace wallbench::driver
