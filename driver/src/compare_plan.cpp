@@ -68,7 +68,11 @@ class ScenarioVariants {
     if (found != variants_.end()) return found->second;
     Variant v;
     try {
-      v.particle_steps = estimate_run(load_scenario(path_, sets, boundary_)).particle_steps;
+      const Scenario scenario = load_scenario(path_, sets, boundary_);
+      try {
+        v.particle_steps = estimate_run(scenario).particle_steps;
+      } catch (const std::exception&) {  // no estimate: the case just takes its turn
+      }
     } catch (const std::exception&) {
       v.error = std::current_exception();
     }

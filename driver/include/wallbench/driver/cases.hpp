@@ -1,7 +1,7 @@
 #pragma once
 // One comparison case = one `wallbench run` of one scenario under one boundary at one spacing.
-// "What runs" (CaseSpec, built by compare.cpp) is kept apart from "where and how it runs"
-// (scheduler.hpp: today child processes on this machine; later perhaps MPI ranks), so a new
+// "What runs" (CaseSpec, planned by compare_plan.cpp) is kept apart from "where and how it runs"
+// (scheduler.hpp: child processes on this machine, and other MPI ranks through mpi.hpp), so a new
 // scheduler does not touch the tables, baselines or plots.
 #include <filesystem>
 #include <string>
@@ -43,7 +43,7 @@ struct CaseSpec {
   int level = 0;                      // refinement level; 0 is the comparison itself
   double dx = 0.0;                    // the fluid spacing of this case (m)
   std::filesystem::path out_dir;      // DIR/<boundary> (level 0) or DIR/refine/dx_<dx>/<boundary>
-  std::vector<std::string> run_args;  // argv after the executable name, starting with "run"
+  std::vector<std::string> run_args;  // argv after the executable name, starting with "run" (compare: ChildCommand::argv)
   double timeout_s = 0.0;             // wall-clock limit, <= 0: none
   int threads = 1;
   // `compare --resume`: the case continues from the checkpoints in out_dir (its run args end in

@@ -39,7 +39,7 @@ int mpi_worker_loop(const std::string& exe);
 // Rank 0: the other ranks as remote slots of the scheduler.
 std::unique_ptr<RemoteSlots> mpi_remote_slots();
 
-// The case record a rank writes into <case>/case.json when a case ends (compare.cpp).
+// The case record a rank writes into <case>/case.json when a case ends (compare_study.cpp).
 void write_case_record(const CaseResult& r);
 
 }  // namespace wallbench::driver

@@ -70,7 +70,7 @@ class LocalProcessScheduler {
 };
 
 // Runs `exe args...` to completion, capturing stdout; stderr is captured too. Returns the exit
-// status as from waitpid. Used for `wallbench plugins --json` and the plot script.
+// status as from waitpid. Used for the plot script.
 struct CapturedRun {
   int exit_code = -1;  // -1 when it could not start or was killed
   std::string out, err;
