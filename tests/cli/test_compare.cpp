@@ -513,6 +513,33 @@ TEST(Compare, TimedOutCaseIsReportedAndTheComparisonCompletes) {
   EXPECT_EQ(count_lines(slurp(out / "comparison.csv")), rows.size() + 1);
 }
 
+TEST(Compare, ALibraryThatDoesNotLoadIsSkippedWithAWarningOrRefusedWhenTheScenarioNamesIt) {
+  // compare finds the plugins in its own process, through the host: a broken library in a plugin
+  // folder (tests/fixtures: another API version, another ABI, no plugin at all) is skipped with the
+  // host's words, as `wallbench plugins` skips it, and the comparison runs.
+  const fs::path dir = scratch("broken_library");
+  const Result r = wallbench(concat({"compare", kDamBreak.string(), "--boundaries", "dynamic", "--plugin-path", WALLBENCH_FIXTURE_DIR,
+                                     "--out", (dir / "out").string(), "--no-plots"},
+                                    kTiny),
+                             dir);
+  EXPECT_EQ(r.code, 0) << r.err;
+  for (const char* lib : {"libwallbench_fixture_wrong_api.so", "libwallbench_fixture_wrong_abi.so", "libwallbench_fixture_no_alias.so"})
+    EXPECT_NE(r.err.find(std::string("warning: skipped plugin library ") + WALLBENCH_FIXTURE_DIR + "/" + lib), std::string::npos)
+        << lib << ": " << r.err;
+  EXPECT_NE(r.out.find("| dynamic | ok |"), std::string::npos) << r.out;
+
+  // A library the scenario itself names is refused as `run` refuses it: bad input, before anything runs.
+  json scenario = json::parse(std::ifstream(kDamBreak), nullptr, true, /*ignore_comments=*/true);
+  scenario["plugins"] = {std::string(WALLBENCH_FIXTURE_DIR) + "/libwallbench_fixture_wrong_api.so"};
+  const fs::path file = dir / "scenario.json";
+  std::ofstream(file) << scenario.dump(2);
+  const Result bad = wallbench(concat({"compare", file.string(), "--out", (dir / "out2").string(), "--no-plots"}, kTiny), dir);
+  EXPECT_EQ(bad.code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("scenario.json: /plugins/0"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("API version"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(dir / "out2")) << "nothing runs on bad input";
+}
+
 TEST(Compare, APluginThatSegfaultsThrowsOrHangsIsOneRowAndTheOthersComplete) {
   // tests/fixtures/faulty_plugin.cpp: `dynamic` under three names whose wall-advance stage fails
   // from the third step on. Each is a child process, so each fault is that plugin's row only.
