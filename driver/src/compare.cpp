@@ -222,6 +222,7 @@ struct Tables {
   std::string comparison, refinement, study;  // markdown
   std::vector<Check> checks;
   std::size_t finished = 0, base_count = 0;  // level-0 cases that finished, of all
+  std::vector<StudyScenario> scenarios;      // each scenario's level-0 rows, for a study's ranking
 };
 
 ComparisonContext context_of(const ScenarioPlan& p, const CompareOptions& o, const Capacity& c) {
@@ -240,7 +241,7 @@ ComparisonContext context_of(const ScenarioPlan& p, const CompareOptions& o, con
 }
 
 void write_scenario_tables(Tables& t, const ScenarioPlan& p, const std::vector<CaseResult>& mine, ComparisonContext ctx,
-                           const CompareOptions& o, const json& baseline, bool several, std::vector<StudyScenario>& combined) {
+                           const CompareOptions& o, const json& baseline, bool several) {
   std::vector<CaseResult> base;
   for (const auto& r : mine)
     if (r.spec.level == 0) {
@@ -259,7 +260,7 @@ void write_scenario_tables(Tables& t, const ScenarioPlan& p, const std::vector<C
         refined.push_back(r);
     t.refinement += "\n" + write_refinement_tables(p.out_dir, ctx, refined);
   }
-  combined.push_back({p.name, p.out_dir, base});
+  t.scenarios.push_back({p.name, p.out_dir, base});
   if (!o.baseline.empty()) {
     t.checks = check_against_baseline(baseline, base, p.all_selected);
   } else if (!o.junit.empty()) {
@@ -273,15 +274,14 @@ void write_scenario_tables(Tables& t, const ScenarioPlan& p, const std::vector<C
 Tables write_tables(const Study& study, const std::vector<CaseResult>& results, const CompareOptions& o, const Capacity& c,
                     const json& baseline) {
   Tables t;
-  std::vector<StudyScenario> combined;
   std::size_t at = 0;
   for (const auto& p : study.plans) {
     const auto first = results.begin() + static_cast<long>(at);
     at += p.cases.size();
     const std::vector<CaseResult> mine(first, results.begin() + static_cast<long>(at));
-    write_scenario_tables(t, p, mine, context_of(p, o, c), o, baseline, study.several, combined);
+    write_scenario_tables(t, p, mine, context_of(p, o, c), o, baseline, study.several);
   }
-  if (study.several) t.study = write_study_tables(study.out_dir, combined);
+  if (study.several) t.study = write_study_tables(study.out_dir, t.scenarios);
   return t;
 }
 
