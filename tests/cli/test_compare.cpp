@@ -130,6 +130,33 @@ TEST(Compare, MissingScenarioIsBadInput) {
   EXPECT_NE(r.err.find("nope.json: cannot open the scenario file: it does not exist"), std::string::npos) << r.err;
 }
 
+TEST(Compare, TheCompareBlockIsCheckedLikeEveryOtherKey) {
+  // The driver owns the scenario's "compare" object: an unknown key or a wrong type there is bad
+  // input with the file and the JSON path, before anything runs.
+  const fs::path dir = scratch("compare_block");
+  json scenario = json::parse(std::ifstream(kDamBreak), nullptr, true, /*ignore_comments=*/true);
+  const std::vector<std::pair<json, std::vector<std::string>>> cases = {
+      {{{"case_timeout_s", 60}, {"bogus", 1}},
+       {"scenario.json: /compare/bogus", "unknown key", "known keys here: boundaries, case_timeout_s, refine"}},
+      {{{"case_timeout_s", "long"}}, {"scenario.json: /compare/case_timeout_s", "must be a number"}},
+      {{{"boundaries", {"dynamic", 3}}}, {"scenario.json: /compare/boundaries/1", "must be a plugin name"}},
+      {{{"refine", {0.04, -0.02}}}, {"scenario.json: /compare/refine", "positive spacings"}},
+      {json::array(), {"scenario.json: /compare", "must be a JSON object"}},
+  };
+  for (const auto& [block, expected] : cases) {
+    scenario["compare"] = block;
+    const fs::path file = dir / "scenario.json";
+    std::ofstream(file) << scenario.dump(2);
+    const Result r =
+        wallbench(concat({"compare", file.string(), "--boundaries", "dynamic", "--out", (dir / "out").string(), "--no-plots"}, kTiny), dir);
+    EXPECT_EQ(r.code, 2) << block.dump() << ": " << r.err;
+    for (const auto& e : expected) EXPECT_NE(r.err.find(e), std::string::npos) << block.dump() << " lacks '" << e << "': " << r.err;
+    EXPECT_NE(r.err.find("(fix: "), std::string::npos) << r.err;
+    EXPECT_EQ(count_lines(r.err), 1u) << "one message: " << r.err;
+    EXPECT_FALSE(fs::exists(dir / "out")) << "nothing runs on bad input";
+  }
+}
+
 TEST(Compare, BadBaselineIsBadInput) {
   const fs::path dir = scratch("badbaseline");
   // Each bad baseline, and what the message must name. Nothing may run: the file is read first.
@@ -484,6 +511,33 @@ TEST(Compare, TimedOutCaseIsReportedAndTheComparisonCompletes) {
   const std::string md = slurp(out / "comparison.md");
   EXPECT_NE(md.find("| timeout |"), std::string::npos) << md;
   EXPECT_EQ(count_lines(slurp(out / "comparison.csv")), rows.size() + 1);
+}
+
+TEST(Compare, ALibraryThatDoesNotLoadIsSkippedWithAWarningOrRefusedWhenTheScenarioNamesIt) {
+  // compare finds the plugins in its own process, through the host: a broken library in a plugin
+  // folder (tests/fixtures: another API version, another ABI, no plugin at all) is skipped with the
+  // host's words, as `wallbench plugins` skips it, and the comparison runs.
+  const fs::path dir = scratch("broken_library");
+  const Result r = wallbench(concat({"compare", kDamBreak.string(), "--boundaries", "dynamic", "--plugin-path", WALLBENCH_FIXTURE_DIR,
+                                     "--out", (dir / "out").string(), "--no-plots"},
+                                    kTiny),
+                             dir);
+  EXPECT_EQ(r.code, 0) << r.err;
+  for (const char* lib : {"libwallbench_fixture_wrong_api.so", "libwallbench_fixture_wrong_abi.so", "libwallbench_fixture_no_alias.so"})
+    EXPECT_NE(r.err.find(std::string("warning: skipped plugin library ") + WALLBENCH_FIXTURE_DIR + "/" + lib), std::string::npos)
+        << lib << ": " << r.err;
+  EXPECT_NE(r.out.find("| dynamic | ok |"), std::string::npos) << r.out;
+
+  // A library the scenario itself names is refused as `run` refuses it: bad input, before anything runs.
+  json scenario = json::parse(std::ifstream(kDamBreak), nullptr, true, /*ignore_comments=*/true);
+  scenario["plugins"] = {std::string(WALLBENCH_FIXTURE_DIR) + "/libwallbench_fixture_wrong_api.so"};
+  const fs::path file = dir / "scenario.json";
+  std::ofstream(file) << scenario.dump(2);
+  const Result bad = wallbench(concat({"compare", file.string(), "--out", (dir / "out2").string(), "--no-plots"}, kTiny), dir);
+  EXPECT_EQ(bad.code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("scenario.json: /plugins/0"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("API version"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(dir / "out2")) << "nothing runs on bad input";
 }
 
 TEST(Compare, APluginThatSegfaultsThrowsOrHangsIsOneRowAndTheOthersComplete) {
