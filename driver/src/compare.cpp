@@ -3,7 +3,7 @@
 // spacings, timeouts) and each child's command line; this file shares the machine among them,
 // hands them to the scheduler (scheduler.cpp: local child processes, and MPI ranks through
 // mpi.cpp), then has report.cpp and baseline.cpp turn the results into tables, JUnit and the exit
-// code; experiments/plots/plot_comparison.py draws the figures.
+// code; driver/plots/plot_comparison.py draws the figures.
 #include "wallbench/driver/compare.hpp"
 
 #include <sched.h>
@@ -56,7 +56,7 @@ std::string join(const std::vector<std::string>& v, const std::string& sep) {
 
 fs::path find_plot_script() {
   if (const char* env = std::getenv("WALLBENCH_PLOT_SCRIPT")) return env;
-  return find_installed_file("experiments/plots/plot_comparison.py");
+  return find_installed_file("plots/plot_comparison.py", "driver/plots/plot_comparison.py");
 }
 
 void make_plots(const fs::path& out_dir) {
@@ -72,7 +72,9 @@ void make_plots(const fs::path& out_dir) {
     return;
   }
   std::cerr << "wallbench compare: plotting (" << script.string() << ")\n";
-  auto r = run_capture(kPython, {script.string(), "--dir", out_dir.string()});
+  std::vector<std::string> args = {script.string(), "--dir", out_dir.string()};
+  if (const fs::path data = find_installed_file("experiments/data"); !data.empty()) args.insert(args.end(), {"--data", data.string()});
+  auto r = run_capture(kPython, args);
   if (!r.err.empty()) std::cerr << r.err;
   if (r.exit_code == 3)
     std::cerr << "wallbench compare: warning: matplotlib is missing for " << kPython

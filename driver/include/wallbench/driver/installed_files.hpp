@@ -7,7 +7,7 @@
 
 namespace wallbench::driver {
 
-// The file or folder `relative` under share/wallbench (e.g. "experiments/plots/plot_comparison.py",
+// The file or folder `relative` under share/wallbench (e.g. "plots/plot_comparison.py",
 // "conformance/bounds.json", "templates/plugin"), or an empty path when neither copy exists.
 //   installed:   <exe dir>/../share/wallbench/<relative>
 //   source tree: <source>/<source_relative>  (empty source_relative: <source>/<relative>)

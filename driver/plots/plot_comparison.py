@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """Figures of a `wallbench compare` output folder.
 
-Usage:  /usr/bin/python3 experiments/plots/plot_comparison.py --dir results/dam_break [--data DIR]
+Usage:  /usr/bin/python3 driver/plots/plot_comparison.py --dir results/dam_break [--data DIR]
+
+`wallbench compare` runs it after the tables, with --data the scenarios' experiments/data folder.
 
 Reads DIR/comparison.json (the list of run summaries, each with driver.run_dir), DIR/figures.json
 (the figure catalogue: which summary figures the bar panels and the sweep plots draw, their pointers,
@@ -51,7 +53,10 @@ except ImportError:  # pragma: no cover - depends on the machine
     sys.exit(3)
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-EXPERIMENTS = os.path.dirname(HERE)
+# experiments/ beside this script's folder: share/wallbench/{plots,experiments} when installed,
+# driver/plots and experiments/ in the source tree.
+EXPERIMENTS = next((d for d in (os.path.join(HERE, "..", "experiments"), os.path.join(HERE, "..", "..", "experiments"))
+                    if os.path.isdir(d)), os.path.join(HERE, "..", "experiments"))
 
 
 # ---- reading --------------------------------------------------------------------------------------
