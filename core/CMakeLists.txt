@@ -10,7 +10,7 @@ target_link_libraries(wallbench_core
   PRIVATE Boost::filesystem ${CMAKE_DL_LIBS})
 # Build facts for run.json, on the one source that writes it: a new commit then recompiles that
 # file only, not the whole core.
-set_property(SOURCE src/run_case.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+set_property(SOURCE src/run_manifest.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   WALLBENCH_GIT_SHA="${WALLBENCH_GIT_SHA}"
   WALLBENCH_VERSION="${PROJECT_VERSION}"
   WALLBENCH_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}")

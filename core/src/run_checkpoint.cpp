@@ -138,4 +138,21 @@ json read_run_checkpoint(const fs::path& path, fs::path& file) {
 
 fs::path run_folder_of(const fs::path& checkpoint_file) { return checkpoint_file.parent_path().parent_path(); }
 
+// A checkpoint resumes only the run that wrote it: same scenario (every resolved key), plugin and
+// parameters. The first difference is named.
+void check_checkpoint_matches(const json& cp, const Scenario& scenario, const ParameterSet& params, const std::string& plugin,
+                              const fs::path& file) {
+  const auto differ = [&](const json& was, const json& now, const std::string& what) {
+    if (was == now) return;
+    const json patch = json::diff(was, now);
+    const std::string path = patch.empty() ? "" : patch[0].value("path", "");
+    throw InputError(file.string(),
+                     "was written by a run with another " + what + " (first difference at " + (path.empty() ? "/" : path) + ")",
+                     "resume with the scenario, --set overrides and --boundary the run was started with (its run.json lists them)");
+  };
+  differ(cp.at("scenario"), scenario.resolved, "scenario");
+  differ(cp.at("plugin").at("name"), json(plugin), "boundary plugin");
+  differ(cp.at("plugin").at("parameters"), params.values(), "set of plugin parameters");
+}
+
 }  // namespace wallbench

@@ -7,8 +7,12 @@
 // forms), and writes ~5× faster.
 #include <cstdint>
 #include <filesystem>
+#include <string>
 
 #include <nlohmann/json.hpp>
+
+#include "wallbench/parameters.hpp"
+#include "wallbench/scenario.hpp"
 
 namespace wallbench {
 
@@ -34,5 +38,10 @@ nlohmann::json read_run_checkpoint(const std::filesystem::path& path, std::files
 
 // The run folder a checkpoint file belongs to (<out>/checkpoints/x.cbor → <out>).
 std::filesystem::path run_folder_of(const std::filesystem::path& checkpoint_file);
+
+// A checkpoint resumes only the run that wrote it: same scenario (every resolved key), plugin and
+// parameters. Throws InputError naming the first difference.
+void check_checkpoint_matches(const nlohmann::json& checkpoint, const Scenario& scenario, const ParameterSet& params,
+                              const std::string& plugin, const std::filesystem::path& file);
 
 }  // namespace wallbench

@@ -1,23 +1,13 @@
-#include "wallbench/output.hpp"
+#include "wallbench/vtk_series.hpp"
 
 #include <cstdio>
 #include <iomanip>
 #include <sstream>
 
-#include "wallbench/errors.hpp"
+#include "wallbench/atomic_file.hpp"
 
 namespace wallbench {
 namespace fs = std::filesystem;
-
-void write_file_atomically(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    if (!out) throw InputError(path.string(), "cannot write output file", "check that the output folder is writable");
-    out << text;
-  }
-  fs::rename(tmp, path);
-}
 
 VtkSeries::VtkSeries(fs::path dir) : dir_(std::move(dir)) { fs::create_directories(dir_ / "vtk"); }
 

@@ -1,7 +1,6 @@
 #pragma once
-// Output files of `wallbench run` (README.md "Outputs", docs/metrics.md).
+// The particle files of `wallbench run` (README.md "Outputs").
 #include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
 
@@ -30,8 +29,5 @@ class VtkSeries {
   int frames_ = 0;
   std::vector<std::pair<double, std::string>> entries_;  // (time, "part:file")
 };
-
-// Writes `text` to `path` atomically (temporary file + rename): a reader never sees half a file.
-void write_file_atomically(const std::filesystem::path& path, const std::string& text);
 
 }  // namespace wallbench
