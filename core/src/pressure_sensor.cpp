@@ -8,7 +8,7 @@
 
 #include "wallbench/errors.hpp"
 #include "wallbench/json_reader.hpp"
-#include "wallbench/scenario.hpp"  // read_reference
+#include "wallbench/reference_table.hpp"
 
 namespace wallbench {
 using nlohmann::json;

@@ -59,33 +59,6 @@ void apply_overrides(json& doc, const std::vector<std::string>& overrides, const
   }
 }
 
-Reference read_reference(const fs::path& file, const std::string& where) {
-  std::ifstream in(file);
-  if (!in) throw InputError(where, "cannot open reference data " + file.string(), "check the path (relative to the scenario file)");
-  Reference ref;
-  ref.file = file.string();
-  std::string line;
-  bool header_seen = false;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    if (line[0] == '#') {
-      if (ref.source.empty()) ref.source = line.substr(line.find_first_not_of("# "));
-      continue;
-    }
-    if (!header_seen) {
-      header_seen = true;
-      continue;
-    }  // column names
-    std::stringstream ss(line);
-    double a, b;
-    char comma;
-    if (ss >> a >> comma >> b) ref.points.emplace_back(a, b);
-  }
-  if (ref.points.empty())
-    throw InputError(where, "reference data " + file.string() + " has no data rows", "give a CSV: comment lines, a header, x,y rows");
-  return ref;
-}
-
 namespace {
 
 // Admissible ranges of the keys not read through JsonReader::in_range (docs/scenario.md lists
@@ -772,11 +745,10 @@ void read_bodies(Scenario& s, JsonReader& top, const fs::path& base) {
   top.set_resolved("bodies", resolved);
 }
 
-Scenario load_scenario(const fs::path& file, const std::vector<std::string>& overrides, const std::string& boundary_override) {
-  Scenario s;
-  s.file = file;
-  const std::string where = file.string() + ": ";
-  json doc = read_scenario_document(file, overrides);
+namespace {
+
+// --set boundary.params.* as one object, applied over the file's params for the boundary that runs.
+json param_overrides(const fs::path& file, const std::vector<std::string>& overrides) {
   std::vector<std::string> param_overrides;
   for (const auto& o : overrides)
     if (is_param_override(o)) param_overrides.push_back(o.substr(std::string(kParamPrefix).size()));
@@ -786,15 +758,12 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
   } catch (const InputError& e) {  // name the option as it was typed, prefix included
     throw InputError("--set boundary.params." + e.where().substr(std::string("--set ").size()), e.problem(), e.fix());
   }
-  const fs::path base = file.parent_path();
+  return set_params;
+}
 
-  JsonReader top(doc, where);
-  s.name = top.text("name", file.stem().string());
-  check_name(s.name, top.path("name"));
-  s.description = top.text("description", "");
-  top.text("documentation", "");  // free text explaining the case (sources, choices)
-
-  // Container (geometry/ validates its own keys).
+// The container's shape (geometry/ validates its own keys); returns its "motion", read once the
+// time is known.
+json read_container(Scenario& s, JsonReader& top, const std::string& where) {
   if (!top.has("container"))
     throw InputError(where + "/container", "is required", "add e.g. \"container\": {\"type\": \"box\", \"width\": 4, \"height\": 3}");
   // "motion" belongs to the core (it moves the wall; geometry/ only says where the wall is).
@@ -806,8 +775,10 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
   }
   s.container = geometry::Container::from_json(container_spec, top.path("container"));
   top.set_resolved("container", s.container->describe());
+  return motion_spec;
+}
 
-  // Resolution.
+void read_resolution(Scenario& s, JsonReader& top) {
   JsonReader res(top.raw("resolution"), top.path("resolution"));
   // A micron (continuum still holds) to 100 m (a coarse ocean-scale preview).
   if (!res.has("dx")) throw InputError(res.path("dx"), "is required but missing", "add \"resolution\": {\"dx\": <metres>}");
@@ -818,42 +789,11 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
   res.finish();
   top.set_resolved("resolution", res.resolved());
   s.physics.h = h_over_dx * s.physics.dx;
+}
 
-  read_fluid(s, top, where);
-
-  // Physics.
-  JsonReader ph(top.raw("physics"), top.path("physics"));
-  // Admissible ranges (docs/scenario.md): wide enough for any weakly compressible case, narrow
-  // enough that a typo (1e300, a sign) is refused before it hangs or blows up the run.
-  s.physics.eos.rho0 = ph.in_range("rho0", 1000.0, 1e-3, 1e5, "kg/m³", "1000 for water");
-  const auto g = ph.numbers("gravity", 2, {0.0, -9.81});
-  for (int k = 0; k < 2; ++k)
-    if (!(std::abs(g[k]) <= 1000.0))
-      throw InputError(ph.path("gravity") + "/" + std::to_string(k), "must lie in [-1000, 1000] m/s², got " + nlohmann::json(g[k]).dump(),
-                       "[0, -9.81] for Earth");
-  s.physics.gx = g[0];
-  s.physics.gy = g[1];
-  s.physics.eos.gamma = ph.in_range("gamma", 7.0, 1.0, 10.0, "", "7 for water (Batchelor 1967; Monaghan 1994)");
-  s.physics.eos.background =
-      ph.in_range("background_pressure", 0.0, 0.0, 1e7, "Pa", "0 (none) or a small fraction of B (Adami, Hu & Adams 2012, eq. 28)");
-  const double c0_given = ph.in_range("c0", 0.0, 0.0, 1e5, "m/s", "omit it (0) for c0 = c0_factor·√(2 g H)");
-  const double c0_factor = ph.in_range("c0_factor", 10.0, 1.0, 1000.0, "", "10 (Mach ≈ 0.1: density within ~1 %, Monaghan 1994)");
-  s.physics.kernel.type = kernel_type(ph.choice("kernel", "wendland_c2", {"wendland_c2", "cubic_spline"}));
-  s.physics.kernel.h = s.physics.h;
-  s.physics.alpha = ph.in_range("alpha", 0.1, 0.0, 10.0, "", "alpha ≈ 0.01–0.1 for water");
-  s.physics.beta = ph.in_range("beta", 0.0, 0.0, 10.0, "", "beta = 0 for water, 2 alpha for shocks (Monaghan 1992)");
-  s.physics.eta_factor = ph.in_range("eta_factor", 0.1, 1e-6, 1.0, "", "0.1 (Monaghan 1992: ϕ = 0.1 h)");
-  s.physics.delta_sph = ph.in_range("delta_sph", 0.0, 0.0, 1.0, "", "0 (off) or ≈ 0.1 (Molteni & Colagrossi 2009)");
-  s.gradient_correction = ph.boolean("kernel_gradient_correction", false);
-  s.gradient_correction_min_det = ph.in_range("kernel_correction_min_det", 0.5, 1e-3, 1.0, "",
-                                              "omit it (0.5: a particle with half its kernel's moment or less is not corrected)");
-  s.gradient_correction_ramp =
-      ph.in_range("kernel_correction_ramp", 0.0, 0.0, 1.0, "",
-                  "omit it (0: the correction switches on at kernel_correction_min_det) or give the width of the blend, e.g. 0.3");
-  s.physics.delta_hydrostatic = ph.choice("delta_sph_variant", "molteni_colagrossi", {"molteni_colagrossi", "fourtakas"}) == "fourtakas";
-  s.hydrostatic_initial_density = ph.boolean("hydrostatic_initial_density", true);
-
-  // Highest fluid point above the container's lowest point: the fall height H.
+// The fall height H (the highest fluid point above the container's lowest point), the sound speed
+// from it, and the checks that the fluid stays weakly compressible.
+void set_sound_speed(Scenario& s, JsonReader& ph, const std::string& where, double c0_given, double c0_factor) {
   const geometry::Point2 gvec{s.physics.gx, s.physics.gy};
   const double gmag = std::max(1e-12, gvec.norm());
   const double lowest = s.container->lowest_height(gvec);
@@ -888,14 +828,49 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
                            " m/s (Mach >= 1: the weakly compressible model does not hold)",
                        "lower the speed, or set physics.c0 to ten times the fastest speed (Mach 0.1)");
   }
+}
+
+void read_physics(Scenario& s, JsonReader& top, const std::string& where) {
+  JsonReader ph(top.raw("physics"), top.path("physics"));
+  // Admissible ranges (docs/scenario.md): wide enough for any weakly compressible case, narrow
+  // enough that a typo (1e300, a sign) is refused before it hangs or blows up the run.
+  s.physics.eos.rho0 = ph.in_range("rho0", 1000.0, 1e-3, 1e5, "kg/m³", "1000 for water");
+  const auto g = ph.numbers("gravity", 2, {0.0, -9.81});
+  for (int k = 0; k < 2; ++k)
+    if (!(std::abs(g[k]) <= 1000.0))
+      throw InputError(ph.path("gravity") + "/" + std::to_string(k), "must lie in [-1000, 1000] m/s², got " + nlohmann::json(g[k]).dump(),
+                       "[0, -9.81] for Earth");
+  s.physics.gx = g[0];
+  s.physics.gy = g[1];
+  s.physics.eos.gamma = ph.in_range("gamma", 7.0, 1.0, 10.0, "", "7 for water (Batchelor 1967; Monaghan 1994)");
+  s.physics.eos.background =
+      ph.in_range("background_pressure", 0.0, 0.0, 1e7, "Pa", "0 (none) or a small fraction of B (Adami, Hu & Adams 2012, eq. 28)");
+  const double c0_given = ph.in_range("c0", 0.0, 0.0, 1e5, "m/s", "omit it (0) for c0 = c0_factor·√(2 g H)");
+  const double c0_factor = ph.in_range("c0_factor", 10.0, 1.0, 1000.0, "", "10 (Mach ≈ 0.1: density within ~1 %, Monaghan 1994)");
+  s.physics.kernel.type = kernel_type(ph.choice("kernel", "wendland_c2", {"wendland_c2", "cubic_spline"}));
+  s.physics.kernel.h = s.physics.h;
+  s.physics.alpha = ph.in_range("alpha", 0.1, 0.0, 10.0, "", "alpha ≈ 0.01–0.1 for water");
+  s.physics.beta = ph.in_range("beta", 0.0, 0.0, 10.0, "", "beta = 0 for water, 2 alpha for shocks (Monaghan 1992)");
+  s.physics.eta_factor = ph.in_range("eta_factor", 0.1, 1e-6, 1.0, "", "0.1 (Monaghan 1992: ϕ = 0.1 h)");
+  s.physics.delta_sph = ph.in_range("delta_sph", 0.0, 0.0, 1.0, "", "0 (off) or ≈ 0.1 (Molteni & Colagrossi 2009)");
+  s.gradient_correction = ph.boolean("kernel_gradient_correction", false);
+  s.gradient_correction_min_det = ph.in_range("kernel_correction_min_det", 0.5, 1e-3, 1.0, "",
+                                              "omit it (0.5: a particle with half its kernel's moment or less is not corrected)");
+  s.gradient_correction_ramp =
+      ph.in_range("kernel_correction_ramp", 0.0, 0.0, 1.0, "",
+                  "omit it (0: the correction switches on at kernel_correction_min_det) or give the width of the blend, e.g. 0.3");
+  s.physics.delta_hydrostatic = ph.choice("delta_sph_variant", "molteni_colagrossi", {"molteni_colagrossi", "fourtakas"}) == "fourtakas";
+  s.hydrostatic_initial_density = ph.boolean("hydrostatic_initial_density", true);
+  set_sound_speed(s, ph, where, c0_given, c0_factor);
   ph.finish();
   json phys = ph.resolved();
   phys["c0_used"] = s.physics.eos.c0;
   phys["h"] = s.physics.h;
   top.set_resolved("physics", phys);
   s.physics.fluid_mass = s.physics.eos.rho0 * s.physics.dx * s.physics.dx;
+}
 
-  // Time.
+void read_time(Scenario& s, JsonReader& top) {
   JsonReader t(top.raw("time"), top.path("time"));
   if (!t.has("end")) throw InputError(t.path("end"), "is required but missing", "add \"time\": {\"end\": <seconds>}");
   s.time.end = positive_at_most(t, "end", 0.0, kMaxTime, "s", "the simulated time in seconds, e.g. 2");
@@ -924,9 +899,10 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
   time_resolved["cfl_used"] = s.time.cfl_used;
   top.set_resolved("time", time_resolved);
   if (s.time.cfl > 1.0) throw InputError(t.path("cfl"), "a Courant number above 1 is unstable", "use 0.1–0.3");
-  read_settle(s, top);
+}
 
-  // Boundary choice.
+// The boundary that runs and its parameters: the file's (for that boundary), then --set's.
+void read_boundary(Scenario& s, JsonReader& top, const std::string& boundary_override, const json& set_params) {
   JsonReader bd(top.raw("boundary"), top.path("boundary"));
   const std::string named = bd.text("name", "");  // no default: the core names no treatment
   if (named.size() > 200 || std::any_of(named.begin(), named.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20; }))
@@ -955,8 +931,10 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
     throw InputError(bd.path("params"), "must be an object", "write \"params\": {\"name\": value}");
   s.boundary_params = chosen;
   top.set_resolved("boundary", {{"name", s.boundary_name}, {"params", chosen}});
+}
 
-  // Explicit plugin libraries.
+// "plugins": explicit plugin libraries, each loaded once here to be refused with its JSON path.
+void read_plugin_files(Scenario& s, JsonReader& top, const fs::path& base) {
   const json& plugins = top.raw("plugins");
   if (!plugins.is_null()) {
     if (!plugins.is_array())
@@ -983,22 +961,52 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
       s.plugin_files.push_back(p);
     }
   }
+}
 
-  if (!motion_spec.is_null()) {
-    s.container_motion = RigidMotion::from_json(motion_spec, top.path("container") + "/motion", base, s.time.end);
-    json resolved_container = s.container->describe();
-    resolved_container["motion"] = s.container_motion.describe();
-    top.set_resolved("container", resolved_container);
-  }
+void read_container_motion(Scenario& s, JsonReader& top, const json& motion_spec, const fs::path& base) {
+  if (motion_spec.is_null()) return;
+  s.container_motion = RigidMotion::from_json(motion_spec, top.path("container") + "/motion", base, s.time.end);
+  json resolved_container = s.container->describe();
+  resolved_container["motion"] = s.container_motion.describe();
+  top.set_resolved("container", resolved_container);
+}
+
+// "compare" holds the options of `wallbench compare`, which reads them from the document itself;
+// here it is only checked.
+void check_compare_block(JsonReader& top) {
+  const json& cmp = top.raw("compare");
+  if (!cmp.is_null() && !cmp.is_object()) throw InputError(top.path("compare"), "must be an object", "see docs/scenario.md");
+}
+
+}  // namespace
+
+Scenario load_scenario(const fs::path& file, const std::vector<std::string>& overrides, const std::string& boundary_override) {
+  Scenario s;
+  s.file = file;
+  const std::string where = file.string() + ": ";
+  json doc = read_scenario_document(file, overrides);
+  const json set_params = param_overrides(file, overrides);
+  const fs::path base = file.parent_path();
+
+  JsonReader top(doc, where);
+  s.name = top.text("name", file.stem().string());
+  check_name(s.name, top.path("name"));
+  s.description = top.text("description", "");
+  top.text("documentation", "");  // free text explaining the case (sources, choices)
+  const json motion_spec = read_container(s, top, where);
+  read_resolution(s, top);
+  read_fluid(s, top, where);
+  read_physics(s, top, where);
+  read_time(s, top);
+  read_settle(s, top);
+  read_boundary(s, top, boundary_override, set_params);
+  read_plugin_files(s, top, base);
+  read_container_motion(s, top, motion_spec, base);
   read_bodies(s, top, base);
   read_probes(s, top, where, base);
   read_validation(s, top, where, base);
   s.symmetric = top.boolean("symmetric", false);
-  const json& cmp = top.raw("compare");
-  if (!cmp.is_null()) {
-    if (!cmp.is_object()) throw InputError(top.path("compare"), "must be an object", "see docs/scenario.md");
-    s.compare = cmp;
-  }
+  check_compare_block(top);
   top.finish();
   s.resolved = top.resolved();
   return s;

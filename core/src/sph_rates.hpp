@@ -203,17 +203,9 @@ inline void forward_run(const K& kernel, CellOrdered& s, std::uint32_t k, std::u
   }
 }
 
+// Fluid–fluid pairs, once each, band by band (see the header comment), into the sums of `s`.
 template <class K, bool kDelta, bool kHydro, bool kCorrected>
-void compute_rates_impl(const K& kernel, const Physics& ph, const FluidParticles& f, const NeighbourGrid& fgrid, CellOrdered& s,
-                        const WallParticles* wall, const NeighbourGrid* wgrid, Rates& out) {
-  const std::size_t n = f.size();
-  const double h = ph.h, eta2 = (ph.eta_factor * h) * (ph.eta_factor * h);
-  const double alpha = ph.alpha, beta = ph.beta, support = kernel.support();
-  const PairConstants pc{h, eta2, support * support, alpha, beta, 2.0 * ph.delta_sph * h * ph.eos.c0};
-  const bool with_wall = wall && wgrid && wall->joins_sums && wall->size() > 0;
-  const std::uint32_t* order = fgrid.order().data();
-
-  // Fluid–fluid pairs, once each, band by band (see the header comment).
+inline void fluid_pairs_by_band(const K& kernel, const NeighbourGrid& fgrid, CellOrdered& s, const PairConstants& pc, double support) {
   const std::int64_t band_rows = fgrid.reach(support);
   const std::int64_t bands = (fgrid.rows() + band_rows - 1) / band_rows;
 #pragma omp parallel
@@ -237,6 +229,103 @@ void compute_rates_impl(const K& kernel, const Physics& ph, const FluidParticles
       }
     }
   }
+}
+
+// What the wall particles that join the sums add to one fluid particle: its wall terms for the
+// ledger, and its viscous time-step criterion (started at the fluid pairs' value).
+struct WallPairSums {
+  double ax = 0, ay = 0, drho = 0, mu_max;
+};
+
+// The wall pairs of fluid particle k (cell order): the same equations with the wall particle's
+// state. The viscous term's wall velocity (API 3, WallViscosity) and the wall particle's pressure
+// (API 4, WallPressure) are compile-time modes of the loop: the continuity velocity (same_velocity:
+// the expressions of API 2 exactly, so the compiler contracts them as before and the results are
+// bit-identical), the set's own (vvx, vvy), or no viscous term at all (none: free slip); the wall
+// particle's own p, ρ, c, or the fluid particle's in this pair (fluid_partner: pressure mirroring).
+template <class K, bool kCorrected, WallViscosity kMode, WallPressure kPressure>
+inline void wall_pairs(const K& kernel, const CellOrdered& s, std::uint32_t k, const WallParticles& wall, const NeighbourGrid& wgrid,
+                       const PairConstants& pc, double support, WallPairSums& sums) {
+  constexpr bool kMirrored = kPressure == WallPressure::fluid_partner;
+  const double h = pc.h, eta2 = pc.eta2, alpha = pc.alpha, beta = pc.beta;
+  const double xi = s.x[k], yi = s.y[k], vxi = s.vx[k], vyi = s.vy[k], rhoi = s.rho[k], ci = s.c[k];
+  const double pi_rho2 = s.p_over_rho2[k];
+  const double* wx = wall.x.data();
+  const double* wy = wall.y.data();
+  const double* wvx = wall.vx.data();
+  const double* wvy = wall.vy.data();
+  const double* wvvx = wall.vvx.data();
+  const double* wvvy = wall.vvy.data();
+  const double* wrho = wall.rho.data();
+  const double* wp = wall.p.data();
+  const double* wc = wall.c.data();
+  const double* wm = wall.mass.data();
+  double wax = sums.ax, way = sums.ay, wdrho = sums.drho, mu_max = sums.mu_max;
+  wgrid.for_each_neighbour(xi, yi, wx, wy, support, [&](std::uint32_t b, double dx, double dy, double r2) {
+    if (r2 <= 0.0) return;
+    const double fr = kernel.dw_dr_over_r(std::sqrt(r2));
+    double gx = dx * fr, gy = dy * fr;
+    if constexpr (kCorrected) {  // a wall particle has no L of its own: L_i alone
+      const double cx = s.lxx[k] * gx + s.lxy[k] * gy, cy = s.lxy[k] * gx + s.lyy[k] * gy;
+      gx = cx;
+      gy = cy;
+    }
+    const double dvx = vxi - wvx[b], dvy = vyi - wvy[b];
+    const double mb = wm[b];
+    wdrho += mb * (dvx * gx + dvy * gy);
+    const double rho_w = kMirrored ? rhoi : wrho[b], c_w = kMirrored ? ci : wc[b];
+    double pterm = kMirrored ? 2.0 * pi_rho2 : pi_rho2 + wp[b] / (wrho[b] * wrho[b]);
+    if constexpr (kMode != WallViscosity::none) {
+      double vdotx;
+      if constexpr (kMode == WallViscosity::same_velocity)
+        vdotx = dvx * dx + dvy * dy;
+      else
+        vdotx = (vxi - wvvx[b]) * dx + (vyi - wvvy[b]) * dy;
+      if (vdotx < 0.0) {
+        const double mu = h * vdotx / (r2 + eta2);
+        pterm += (-alpha * 0.5 * (ci + c_w) * mu + beta * mu * mu) / (0.5 * (rhoi + rho_w));
+        mu_max = std::max(mu_max, -mu);
+      }
+    }
+    wax -= mb * pterm * gx;
+    way -= mb * pterm * gy;
+  });
+  sums.ax = wax;
+  sums.ay = way;
+  sums.drho = wdrho;
+  sums.mu_max = mu_max;
+}
+
+// The wall set's two modes, chosen once per fluid particle, as compile-time arguments of its loop.
+template <class K, bool kCorrected>
+inline void wall_pairs_of(const K& kernel, const CellOrdered& s, std::uint32_t k, const WallParticles& wall, const NeighbourGrid& wgrid,
+                          const PairConstants& pc, double support, WallPairSums& sums) {
+  const auto with_pressure = [&](auto mode) {
+    constexpr WallViscosity kMode = decltype(mode)::value;
+    if (wall.pressure == WallPressure::fluid_partner)
+      wall_pairs<K, kCorrected, kMode, WallPressure::fluid_partner>(kernel, s, k, wall, wgrid, pc, support, sums);
+    else
+      wall_pairs<K, kCorrected, kMode, WallPressure::own>(kernel, s, k, wall, wgrid, pc, support, sums);
+  };
+  if (wall.viscosity == WallViscosity::own_velocity)
+    with_pressure(std::integral_constant<WallViscosity, WallViscosity::own_velocity>{});
+  else if (wall.viscosity == WallViscosity::none)
+    with_pressure(std::integral_constant<WallViscosity, WallViscosity::none>{});
+  else
+    with_pressure(std::integral_constant<WallViscosity, WallViscosity::same_velocity>{});
+}
+
+template <class K, bool kDelta, bool kHydro, bool kCorrected>
+void compute_rates_impl(const K& kernel, const Physics& ph, const FluidParticles& f, const NeighbourGrid& fgrid, CellOrdered& s,
+                        const WallParticles* wall, const NeighbourGrid* wgrid, Rates& out) {
+  const std::size_t n = f.size();
+  const double h = ph.h, eta2 = (ph.eta_factor * h) * (ph.eta_factor * h);
+  const double alpha = ph.alpha, beta = ph.beta, support = kernel.support();
+  const PairConstants pc{h, eta2, support * support, alpha, beta, 2.0 * ph.delta_sph * h * ph.eos.c0};
+  const bool with_wall = wall && wgrid && wall->joins_sums && wall->size() > 0;
+  const std::uint32_t* order = fgrid.order().data();
+
+  fluid_pairs_by_band<K, kDelta, kHydro, kCorrected>(kernel, fgrid, s, pc, support);
 
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < n; ++k) {
@@ -248,85 +337,15 @@ void compute_rates_impl(const K& kernel, const Physics& ph, const FluidParticles
     out.drho[i] = s.sum_drho[k];
     out.ddiff[i] = s.sum_ddiff[k];
     out.neighbours[i] = static_cast<int>(s.sum_count[k]);
-    double mu_max = s.sum_mu_max[k];
-
-    // Wall particles that join the sums: the same equations with the wall particle's state. Their
-    // whole contribution (pressure, viscosity, continuity) is booked as wall terms for the ledger.
-    // The viscous term's wall velocity (API 3, WallViscosity) is a compile-time mode of the loop:
-    // the continuity velocity (same_velocity: the expressions of API 2 exactly, so the compiler
-    // contracts them as before and the results are bit-identical), the set's own (vvx, vvy), or no
-    // viscous term at all (none: free slip).
-    double wax = 0, way = 0, wdrho = 0;
-    if (with_wall) {
-      const double xi = s.x[k], yi = s.y[k], vxi = s.vx[k], vyi = s.vy[k], rhoi = s.rho[k], ci = s.c[k];
-      const double pi_rho2 = s.p_over_rho2[k];
-      const double* wx = wall->x.data();
-      const double* wy = wall->y.data();
-      const double* wvx = wall->vx.data();
-      const double* wvy = wall->vy.data();
-      const double* wvvx = wall->vvx.data();
-      const double* wvvy = wall->vvy.data();
-      const double* wrho = wall->rho.data();
-      const double* wp = wall->p.data();
-      const double* wc = wall->c.data();
-      const double* wm = wall->mass.data();
-      auto pairs = [&](auto mode, auto pressure_mode) {
-        constexpr WallViscosity kMode = decltype(mode)::value;
-        // API 4, WallPressure: fluid_partner gives the wall particle the fluid particle's p, ρ, c in
-        // this pair (pressure mirroring), own its own.
-        constexpr bool kMirrored = decltype(pressure_mode)::value == WallPressure::fluid_partner;
-        wgrid->for_each_neighbour(xi, yi, wx, wy, support, [&](std::uint32_t b, double dx, double dy, double r2) {
-          if (r2 <= 0.0) return;
-          const double fr = kernel.dw_dr_over_r(std::sqrt(r2));
-          double gx = dx * fr, gy = dy * fr;
-          if constexpr (kCorrected) {  // a wall particle has no L of its own: L_i alone
-            const double cx = s.lxx[k] * gx + s.lxy[k] * gy, cy = s.lxy[k] * gx + s.lyy[k] * gy;
-            gx = cx;
-            gy = cy;
-          }
-          const double dvx = vxi - wvx[b], dvy = vyi - wvy[b];
-          const double mb = wm[b];
-          wdrho += mb * (dvx * gx + dvy * gy);
-          const double rho_w = kMirrored ? rhoi : wrho[b], c_w = kMirrored ? ci : wc[b];
-          double pterm = kMirrored ? 2.0 * pi_rho2 : pi_rho2 + wp[b] / (wrho[b] * wrho[b]);
-          if constexpr (kMode != WallViscosity::none) {
-            double vdotx;
-            if constexpr (kMode == WallViscosity::same_velocity)
-              vdotx = dvx * dx + dvy * dy;
-            else
-              vdotx = (vxi - wvvx[b]) * dx + (vyi - wvvy[b]) * dy;
-            if (vdotx < 0.0) {
-              const double mu = h * vdotx / (r2 + eta2);
-              pterm += (-alpha * 0.5 * (ci + c_w) * mu + beta * mu * mu) / (0.5 * (rhoi + rho_w));
-              mu_max = std::max(mu_max, -mu);
-            }
-          }
-          wax -= mb * pterm * gx;
-          way -= mb * pterm * gy;
-        });
-      };
-      using Same = std::integral_constant<WallViscosity, WallViscosity::same_velocity>;
-      using Own = std::integral_constant<WallViscosity, WallViscosity::own_velocity>;
-      using None = std::integral_constant<WallViscosity, WallViscosity::none>;
-      auto with_pressure = [&](auto mode) {
-        using OwnPressure = std::integral_constant<WallPressure, WallPressure::own>;
-        using Mirrored = std::integral_constant<WallPressure, WallPressure::fluid_partner>;
-        if (wall->pressure == WallPressure::fluid_partner)
-          pairs(mode, Mirrored{});
-        else
-          pairs(mode, OwnPressure{});
-      };
-      if (wall->viscosity == WallViscosity::own_velocity)
-        with_pressure(Own{});
-      else if (wall->viscosity == WallViscosity::none)
-        with_pressure(None{});
-      else
-        with_pressure(Same{});
-    }
-    out.wall.ax[i] = wax;
-    out.wall.ay[i] = way;
-    out.wall.drho[i] = wdrho;
-    out.mu_max[i] = mu_max;
+    // Wall particles that join the sums: their whole contribution (pressure, viscosity,
+    // continuity) is booked as wall terms for the ledger.
+    WallPairSums w;
+    w.mu_max = s.sum_mu_max[k];
+    if (with_wall) wall_pairs_of<K, kCorrected>(kernel, s, static_cast<std::uint32_t>(k), *wall, *wgrid, pc, support, w);
+    out.wall.ax[i] = w.ax;
+    out.wall.ay[i] = w.ay;
+    out.wall.drho[i] = w.drho;
+    out.mu_max[i] = w.mu_max;
   }
 }
 

@@ -15,6 +15,7 @@
 #include "wallbench/motion_law.hpp"
 #include "wallbench/physics.hpp"
 #include "wallbench/pressure_sensor.hpp"
+#include "wallbench/reference_table.hpp"
 
 namespace wallbench {
 
@@ -111,11 +112,6 @@ struct SettleSettings {
 // scored against experiment (wallbench/pressure_sensor.hpp).
 using ProbeSpec = SensorSpec;
 
-struct Reference {  // a (x, y) table read from experiments/data
-  std::string file, source;
-  std::vector<std::pair<double, double>> points;
-};
-
 struct SurgeFrontValidation {  // Martin & Moyce (1952): Z = (x_front − origin_x)/a vs T = t√(n²g/a), n² = column_height/a
   bool enabled = false;
   double origin_x = 0.0, column_width = 1.0, column_height = 2.0, t_max_nondim = 3.0;
@@ -203,9 +199,8 @@ struct Scenario {
   WavemakerValidation wavemaker;
   AcceleratingTankValidation accelerating_tank;
   ForcedSloshingValidation forced_sloshing;
-  bool symmetric = false;                             // horizontal momentum must stay ~0
-  nlohmann::json compare = nlohmann::json::object();  // options for `wallbench compare`, kept as given
-  nlohmann::json resolved;                            // the whole scenario with defaults filled in
+  bool symmetric = false;   // horizontal momentum must stay ~0
+  nlohmann::json resolved;  // the whole scenario with defaults filled in
 };
 
 // Applies "key.path=value" overrides (value parsed as JSON, else taken as a string) to a document.
@@ -222,8 +217,5 @@ nlohmann::json read_scenario_document(const std::filesystem::path& file, const s
 // holds per-plugin values), while --set boundary.params.* always apply to the boundary that runs.
 Scenario load_scenario(const std::filesystem::path& file, const std::vector<std::string>& overrides,
                        const std::string& boundary_override = "");
-
-// Reads a 2-column CSV with '#' comment lines (the first comment line is the source).
-Reference read_reference(const std::filesystem::path& file, const std::string& where);
 
 }  // namespace wallbench
