@@ -4,8 +4,8 @@
 // section of summary.json) is one RunObserver. A new output format is one new observer, added to
 // the list in run_case.cpp: neither the loop nor the other outputs change.
 //
-// A virtual call per observer per time step, not per particle or pair: a handful of calls beside a
-// step's millions of pair terms.
+// A virtual call per observer per time step, never per particle or pair: the pair loops stay
+// templates (sph_rates.hpp).
 #include <cstdint>
 #include <filesystem>
 #include <string>
