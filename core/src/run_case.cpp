@@ -42,12 +42,6 @@ void check_support(const RunOptions& opt, const RunInputs& in) {
                             in.host.plugins());
 }
 
-// A run that ends before release: summary.json says so (and nothing else), in the run's folder.
-void write_early_summary(const RunInputs& in, const json& summary) {
-  fs::create_directories(in.out);
-  write_file_atomically(in.out / "summary.json", summary.dump(2));
-}
-
 // Checks the pair and brings the simulation to release: the fair start for a new run, the
 // checkpoint's state for a resumed one. Returns false when a plugin failed before release (its
 // summary is written); an unsupported pair throws, after its summary is written.
@@ -64,18 +58,18 @@ bool start_simulation(const RunOptions& opt, const RunInputs& in, Simulation& si
     // The refusal is this pair's result, so that `compare` shows the row as "unsupported"; the CLI
     // prints the message and exits 2.
     const UnsupportedContainer copy(e.where(), e.problem(), e.fix());  // host-owned: the plugin may unload
-    write_early_summary(in, {{"boundary", name},
-                             {"scenario", in.scenario.name},
-                             {"status", "unsupported"},
-                             {"message", copy.what()},
-                             {"unsupported", {{"where", copy.where()}, {"what", copy.problem()}, {"fix", copy.fix()}}}});
+    write_summary(in.out, {{"boundary", name},
+                           {"scenario", in.scenario.name},
+                           {"status", "unsupported"},
+                           {"message", copy.what()},
+                           {"unsupported", {{"where", copy.where()}, {"what", copy.problem()}, {"fix", copy.fix()}}}});
     throw copy;
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
     // A plugin that throws in its setup or during the fair start: the run failed, and says so.
     const std::string message = std::string("error before release (plugin setup or fair start): ") + e.what();
-    write_early_summary(in, {{"boundary", name}, {"scenario", in.scenario.name}, {"status", "failed"}, {"message", message}});
+    write_summary(in.out, {{"boundary", name}, {"scenario", in.scenario.name}, {"status", "failed"}, {"message", message}});
     std::fprintf(stderr, "wallbench: run failed: %s\n", message.c_str());
     return false;
   }
@@ -156,7 +150,7 @@ int run_case(const RunOptions& opt) {
   sim.measure_energy();  // the ledger at the end, which every summary section reads
   judge_energy_balance(loop.context(), series.rows(), outcome);
   const json summary = loop.summary(outcome);
-  write_file_atomically(in.out / "summary.json", summary.dump(2));
+  write_summary(in.out, summary);
   const int exit_code = close_manifest(manifest, outcome);
   write_file_atomically(in.out / "run.json", manifest.dump(2));
   if (!opt.quiet) print_result(outcome, sim, summary);

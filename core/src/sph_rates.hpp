@@ -234,7 +234,7 @@ inline void fluid_pairs_by_band(const K& kernel, const NeighbourGrid& fgrid, Cel
 // What the wall particles that join the sums add to one fluid particle: its wall terms for the
 // ledger, and its viscous time-step criterion (started at the fluid pairs' value).
 struct WallPairSums {
-  double ax = 0, ay = 0, drho = 0, mu_max;
+  double ax = 0, ay = 0, drho = 0, mu_max = 0;
 };
 
 // The wall pairs of fluid particle k (cell order): the same equations with the wall particle's

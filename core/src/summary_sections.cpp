@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "process_facts.hpp"
+#include "wallbench/atomic_file.hpp"
 
 namespace wallbench {
 using nlohmann::json;
@@ -18,6 +19,11 @@ std::string format_relative(double v) {
 }
 
 }  // namespace
+
+void write_summary(const std::filesystem::path& run_folder, const json& summary) {
+  std::filesystem::create_directories(run_folder);
+  write_file_atomically(run_folder / "summary.json", summary.dump(2));
+}
 
 double largest_energy_residual(const std::vector<SeriesRow>& rows) {
   double res_max = 0;

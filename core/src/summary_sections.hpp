@@ -2,6 +2,7 @@
 // The sections of summary.json (docs/metrics.md), each an observer of the run: a new figure of a
 // run is one more section, not an edit of a schema written in one place.
 #include <cmath>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,10 @@ inline nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohm
 
 // |E0|, the scale of every relative energy figure (1 J when E0 is 0).
 inline double energy_scale(const EnergyLedger& L) { return std::abs(L.e0) > 0 ? std::abs(L.e0) : 1.0; }
+
+// summary.json in the run's folder (created if need be), written atomically: it is absent while a
+// run lasts (removed when it starts) and whole once it ends, so a summary always is a result.
+void write_summary(const std::filesystem::path& run_folder, const nlohmann::json& summary);
 
 // The largest |energy residual| of the rows.
 double largest_energy_residual(const std::vector<SeriesRow>& rows);
