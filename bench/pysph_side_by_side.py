@@ -2,7 +2,7 @@
 """Time to solution: wallbench (dynamic boundary) against PySPH's own example dam_break_2d.
 
 Usage (from anywhere; relative paths are relative to the repository root):
-  /usr/bin/python3 experiments/bench/pysph_side_by_side.py [--bin build/bin/wallbench] [--repeats 3]
+  /usr/bin/python3 bench/pysph_side_by_side.py [--bin build/bin/wallbench] [--repeats 3]
       [--dx 0.02] [--end 0.5] [--keep DIR]
 
 The binary is --bin, else $WALLBENCH, else build/bin/wallbench. PySPH is Debian's python3-pysph
@@ -46,7 +46,7 @@ import sys
 import tempfile
 import time
 
-REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 PYTHON = "/usr/bin/python3"  # Debian's, which has python3-pysph
 
 

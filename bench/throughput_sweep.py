@@ -2,7 +2,7 @@
 """Throughput sweep: every boundary plugin at several particle spacings and thread counts.
 
 Usage (from anywhere; paths are relative to the repository root):
-  /usr/bin/python3 experiments/bench/throughput_sweep.py [--bin build/bin/wallbench]
+  /usr/bin/python3 bench/throughput_sweep.py [--bin build/bin/wallbench]
       [--scenario experiments/dam_break.json] [--spacings 0.04,0.02,0.01,0.005]
       [--boundaries dynamic,ferrari,...] [--threads 1,2] [--end SECONDS[,SECONDS...]]
       [--end-per-dx 1.5] [--repeats 1] [--timeout 3600] [--out results/bench]
@@ -51,7 +51,7 @@ import subprocess
 import sys
 import time
 
-REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 STAGES = ["neighbours", "rates", "boundary", "integrate", "diagnostics"]
 DEFAULT_END_PER_DX = 1.5  # s of simulated time per m of dx: ~330 steps of the dam break
 

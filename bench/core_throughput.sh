@@ -2,9 +2,9 @@
 # Core throughput benchmark: the default dam break under one plugin, REPEATS times at each thread
 # count; prints the median of particle-steps/s (summary.json) and the 2-thread/1-thread ratio.
 # Timings are measured here, never asserted by tests: the machine is shared and noisy.
-#   experiments/bench/core_throughput.sh [BOUNDARY=dynamic] [REPEATS=3] [END=0.5] [extra --set ...]
+#   bench/core_throughput.sh [BOUNDARY=dynamic] [REPEATS=3] [END=0.5] [extra --set ...]
 set -euo pipefail
-cd "$(dirname "$0")/../.."
+cd "$(dirname "$0")/.."
 boundary=${1:-dynamic}; repeats=${2:-3}; end=${3:-0.5}; shift $(( $# < 3 ? $# : 3 ))
 bin=build/bin/wallbench
 out=$(mktemp -d)
