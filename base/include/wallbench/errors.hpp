@@ -17,9 +17,9 @@ class BOOST_SYMBOL_VISIBLE InputError : public std::runtime_error {
         where_(std::move(where)),
         what_(std::move(what)),
         fix_(std::move(how_to_fix)) {}
-  // Defined in libwallbench_geometry (the key function, geometry/src/input_error.cpp), so the vtable
-  // has one home in the lowest library; an error thrown
-  // by a plugin then stays valid after the plugin library is unloaded during unwinding.
+  // Defined in libwallbench_base (the key function, base/src/errors.cpp), so the vtable has one home
+  // in the lowest library; an error thrown by a plugin then stays valid after the plugin library is
+  // unloaded during unwinding.
   ~InputError() override;
   const std::string& where() const { return where_; }
   const std::string& problem() const { return what_; }
