@@ -10,39 +10,23 @@ Description
       ṽ_w = Σ_f v_f W_wf / Σ_f W_wf                                      (Adami et al. 2012, eq. 22)
       p_w = [ Σ_f p_f W_wf + (g − a_w) · Σ_f ρ_f r_wf W_wf ] / Σ_f W_wf,   r_wf = x_w − x_f   (eq. 27)
       ρ_w = ρ0 [ (p_w − χ)/B + 1 ]^(1/γ)                                 (eq. 28, the Tait EOS inverted)
-    a_w = 0 (the testbed's containers do not move). With g = (0, −g) a wall particle a depth d
-    below a fluid particle has g·r_wf = g d: p_w = p_f + ρ_f g d, the hydrostatic value.
-    χ is the background pressure of the equation of state, p = B[(ρ/ρ0)^γ − 1] + χ (the paper's
-    EOS; the scenario's `physics.background_pressure`, default 0): it shifts every pressure the
-    core computes, fluid and wall alike. A wall particle without fluid neighbours keeps p_w = χ,
-    ρ_w = ρ0, ṽ_w = 0.
+    a_w the wall's acceleration (0 for a fixed wall). χ is the background pressure of the equation
+    of state, p = B[(ρ/ρ0)^γ − 1] + χ (the paper's EOS; the scenario's `physics.background_pressure`,
+    default 0). A wall particle without fluid neighbours keeps p_w = χ, ρ_w = ρ0, ṽ_w = 0.
     Velocities, split by term (API 3, WallParticles::viscosity):
       continuity:  v_w = the wall's own velocity (0), as the paper prescribes
       viscous term, no slip:  2 v_wall − ṽ_w                              (eq. 23)
       free slip:   no viscous term against the wall
-    The core's pair terms then use the wall particle's mass m_w = ρ0 dx² (the fluid's), ρ_w, p_w and
-    c_w = c(ρ_w): momentum −m_w (p_i/ρ_i² + p_w/ρ_w² + Π_iw) ∇_iW_iw, continuity m_w v_iw·∇_iW_iw.
-    That is the core's symmetric form, not the paper's momentum equation (inter-particle-averaged pressure,
-    volumes V_i² + V_w²); the wall particles are what the paper prescribes, the pair terms are the
-    core's, the same for every treatment. δ-SPH (if on) does not act between fluid and wall.
-    Option `clip_negative_pressure` sets p_w ← max(p_w, 0) (what TrixiParticles calls
-    clip_negative_pressure, "to avoid sticking artifacts at the boundary"); off by default: the
-    paper's formula as written. Measured figures with and without χ and the clip:
-    docs/plugins/adami_2012.md.
-
-    Placement: layer k at (offset + k·layer_spacing)·dx behind the container curve, sampled at equal
-    arc length (spacing·dx) by geometry/, not staggered (the paper's dummy particles continue the
-    fluid lattice); `layers = 0` takes ceil((2h/dx − offset)/layer_spacing) layers, so that a fluid
-    particle on the wall curve finds its whole support filled (3 for h = 1.3 dx).
+    The pair terms are the core's symmetric form with m_w = ρ0 dx², ρ_w, p_w and c_w = c(ρ_w), not
+    the paper's momentum equation. Option `clip_negative_pressure` sets p_w ← max(p_w, 0) (as
+    TrixiParticles does); off by default: the paper's formula as written. The pair terms, the
+    placement and the measured figures with and without χ and the clip: docs/plugins/adami_2012.md.
 
 Moving walls
     Dummy particles carried with the body by the core, v_w in continuity; eq. 27 with the wall's
-    acceleration at the dummy particle, p_w = [Σ p_f W + (g − a_w)·Σ ρ_f r_wf W]/Σ W, a_w = c̈ + α
-    ẑ×r − ω² r exact from the motion law; eq. 23's no-slip velocity 2v_w − ṽ_w in the viscous term
-    (Adami, Hu & Adams 2012, §2.3).
-    Wall bodies (a piston, a gate; plugin API 4): the same layers inside each body's solid, each
-    dummy particle tagged with its body and carried with it; a_w in eq. 27 and v_w in eq. 23 are
-    that body's at the dummy particle (the paper's wall of prescribed motion, per body).
+    acceleration a_w = c̈ + α ẑ×r − ω² r at the dummy particle, exact from the motion law; eq. 23's
+    no-slip velocity 2v_w − ṽ_w in the viscous term (Adami, Hu & Adams 2012, §2.3). Wall bodies: the
+    same layers inside each body, a_w and v_w that body's (docs/plugins/adami_2012.md "Moving walls").
 
 Usage
     | parameter              | meaning                                                                                              | unit   | default |

@@ -4,94 +4,34 @@
   repulsive term along its analytic normal and a purely geometric confinement
 
 Description
-    The wall is the analytic curve of the dissertation's §5.1.6 (its eq. 5.6, bottom shifted to 0 as
-    in its worked example), in the well's frame (u = x/scale):
+    The wall is the analytic curve of the dissertation's §5.1.6 (eq. 5.6, bottom shifted to 0), in
+    the well's frame (u = x/scale), closed by a straight lid at the truncation height H:
         f(x) = scale (cosh(β u^2n) − 1)/α,   f'(x) = (2nβ/α) u^(2n−1) sinh(β u^2n)      (eqs. 5.6, 5.11)
-    closed by a straight lid at the truncation height H. Every geometric answer comes from the
-    analytic curve, never from a polyline:
-      - closest point: φ(x) = (x − p_x) + f'(x)(f(x) − p_y) = 0 solved by Newton's method safeguarded
-        by bisection (rtsafe) on the well's local x, started from the closest point of the geometry's
-        polyline (catenary_wall.hpp); converged to round-off of the scale. The lid is the segment y = H.
-      - normal and tangent: the Frenet frame at the closest point (eqs. 5.14–5.15), s = f'(x):
-            τ = (1, s)/√(1 + s²),   n = (−s, 1)/√(1 + s²)   (n points into the well).
-      - wall markers (the dissertation's boundary points, written to the output with their analytic
-        normals; they do not join the SPH sums) placed by the arc-length refill recurrence
-            ξ_{k+1} = ξ_k + Δ/√(1 + f'(ξ_k)²),   ξ_1 = −w (the left end)                  (eq. 5.13)
-        plus points every ≤ Δ along the lid.
-
-    Two wall actions (the dissertation's condition is "purely geometric"; wallbench adds a
-    repulsive term along the analytic normal):
-    1. Repulsive term (stage "wall terms"), Monaghan's (2005) boundary-force profile applied to the
-       distance y to the analytic wall along its analytic normal n:
+    Every geometric answer comes from the analytic curve: the closest point by safeguarded Newton
+    (rtsafe) on φ(x) = (x − p_x) + f'(x)(f(x) − p_y) = 0; the Frenet frame there, s = f'(x),
+        τ = (1, s)/√(1 + s²),   n = (−s, 1)/√(1 + s²)                                 (eqs. 5.14–5.15)
+    and wall markers (output only, not in the SPH sums) by the arc-length refill
+        ξ_{k+1} = ξ_k + Δ/√(1 + f'(ξ_k)²),   ξ_1 = −w                                   (eq. 5.13)
+    Two wall actions (the dissertation's condition is purely geometric; wallbench adds the first):
+    1. Repulsion (wall terms) along the analytic normal, Monaghan's (2005, §6.2) boundary-force
+       profile at the distance y to the curve, the boundary line offset·dx behind it:
             a_i = m_f Γ(ŷ) n,   Γ(ŷ) = (β_M/ŷ) F(ŷ/h),   β_M = strength · 0.02 c_i²,   ŷ = y + offset·dx
             F(q) = 2/3 (q ≤ 2/3), 2q(1 − 3q/4) (2/3 < q ≤ 1), ½(2 − q)² (1 < q ≤ 2), 0 beyond
-       (Monaghan 2005, Rep. Prog. Phys. 68:1703, §6.2; as coded in PySPH MonaghanBoundaryForce).
-       Monaghan's force per boundary particle k is m_k/(m_a + m_k) Γ(y) χ(x) n with the hat
-       χ(x) = 1 − |x|/Δp; for a continuous wall the hats of neighbouring boundary particles sum to 1,
-       so the wall's total is m_f Γ(y) n with m_f = m_k/(m_a + m_k) = ½ (boundary particles of the
-       fluid's mass). Offset: Monaghan's boundary line is put offset·dx = dx/2 behind the analytic
-       curve, where dynamic puts its first layer, so the fluid's first row (dx/2 inside the curve) is
-       one spacing from it. Why: with the boundary line ON the curve (offset = 0) the start state
-       sits at ŷ = dx/2, deep in the 1/ŷ branch, and the wall pushes the column off the walls: it
-       does work on the fluid and spoils the surge front (measured: docs/plugins/catenary_2np.md).
-       With the offset the force is also
-       bounded inside the well (ŷ ≥ dx/2), so a particle the constraint returns close to the curve is
-       not shot back into the fluid. No force at y ≤ 0 (that is the constraint's job). The force is a
-       function of position only; the core books its power as wall work.
-    2. Geometric confinement (stage "constraint", after every step): a fluid particle that is not
-       strictly inside the analytic well (or, in the sliver between the analytic curve and the
-       container's polyline, not strictly inside the container the core checks) is returned inside,
-       as a point bouncing off the wall with restitution e over the step (a billiard):
-            x' = c + max(e·|d|, δ_min) n,   v' = v − (1 + e)(v·n) n   if v·n < 0,
-       c the closest wall point, d the penetration depth, n the inward normal there (Frenet on the
-       curve, −ŷ on the lid: plain reflection about the lid). With e = 1 this is the mirror image of
-       the overshoot (specular reflection: |v| kept, ΔK = 0). δ_min = min_depth·dx keeps a particle
-       with e·|d| ≈ 0 strictly inside (the core counts a particle ON the curve as outside); 10⁻³ dx is
-       far above the polyline's deviation from the curve (≤ 10⁻⁶ scale) and round-off, and far below
-       the spacing, so the correction does not perturb the flow. The core measures the energy the
-       correction changes (ΔK + ΔΦ) and books it as wall work; the plugin also tallies it in its
-       run summary (with the number of corrections).
-       The dissertation gives no restitution; the default e = 1 (elastic) is the specular reflection
-       that the ghost-particle condition it reviews imposes (normal velocity reversed), and it keeps the
-       constraint from dissipating energy; e = 0 (perfectly inelastic) is a parameter away.
-
-    Step after a correction: the core re-evaluates the rates after a step whose constraint changed
-    x or v, so the next half-kick pairs the pressure force and the density rate of the corrected
-    state (with stale rates a corrected particle's half-kick makes ½dt m a_p·(v' − v) of energy
-    that no ledger term books; docs/core.md "Time integration", after a correction).
-
-    Container that is not a 2nP well (box, polygon, rotated): the plugin fits a 2nP well with the
-    parameters alpha, beta, n (n = 36 default: almost a box) that has the width and the depth of the
-    container's bounding rectangle in the well's frame (eq. 5.6 inverted at the lid):
-        half_width(scale) = scale (acosh(1 + α D/scale)/β)^(1/2n) = W/2,   truncation_height = D.
-    The frame: a container that is its own mirror image about a vertical axis (under gravity) gets
-    the unrotated well, its axis along −g (the minimum-area rectangle would turn a 96-gon circle by
-    half a facet, and may lie along a flank of a V); any other container the frame of its
-    minimum-area bounding rectangle, turned so that its "up" is closest to −g (a tilted box is fitted
-    in its own frame: the well is the box with its corners rounded, the same fit as the upright box,
-    and gravity pulls the fluid into one rounded corner). If the fitted well would cut through the
-    initial fluid (a column standing in a bottom corner of a box reaches outside the rounded corner
-    at n = 36, and the constraint would hurl those particles inward at the first step), n is raised ×1.5 at a time until
-    the fluid lies inside. The fitted well is used only if
-      - it contains every initial fluid particle (at some n ≤ 5000), and
-      - it lies inside the container: no point of its curve outside the container and no vertex of
-        the container strictly inside it (tolerance: round-off of the scale), so no particle is ever
-        held by the fitted curve outside the real wall;
-    otherwise setup() refuses the container (UnsupportedContainer: which condition failed, by how
-    much and where). A V (wedge), a circle, a container with a step or a notch are refused: a 2nP
-    well of their width and depth does not fit in them, and a smaller one would hold the fluid away
-    from the real wall. The run summary says what was fitted ("approximated_container": true,
-    "fitted_shape", "fit_frame", n_requested, n_used, the particles outside at the requested n, and
-    the largest distance of the container's wall from the fitted curve). It never falls back to
-    another method. On a 2nP container alpha, beta, n are ignored and the container's own shape is used.
+       m_f = ½ (the hats of a continuous wall sum to 1); strength = 0 is the dissertation's wall.
+    2. Geometric confinement (constraint): a particle not strictly inside is returned as a billiard
+       bouncing off the wall with restitution e (e = 1: specular reflection, ΔK = 0):
+            x' = c + max(e·|d|, δ_min) n,   v' = v − (1 + e)(v·n) n   if v·n < 0
+       the energy it changes booked by the core as wall work.
+    A container that is not a 2nP well gets a fitted well of its bounding rectangle's width and
+    depth (alpha, beta, n; n raised ×1.5 while the well would cut the initial fluid), used only if it
+    holds the fluid and lies inside the container; otherwise setup() refuses it (UnsupportedContainer).
+    The choices in full (the offset, δ_min, e, the fit's frame and its tests, the refill variants)
+    and the measured figures: docs/plugins/catenary_2np.md.
 
 Moving walls
-    The wall force and the arc-length refill run in the container's frame on relative positions and
-    velocities (plugins/common/container_frame.hpp; nothing is integrated there, so no fictitious
-    force enters); the 2nP well moves rigidly with the container.
-    Wall bodies (a piston, a gate; plugin API 4) are refused (moving_walls.bodies = false): the
-    wall is the 2nP curve fitted to the container (§5.1.6, eq. 5.6), a well holding the fluid from
-    below; a solid standing in the fluid has no such form.
+    The wall force and the refill run in the container's frame (plugins/common/container_frame.hpp);
+    the 2nP well moves rigidly with the container. Wall bodies are refused (moving_walls.bodies =
+    false): the wall is the 2nP curve fitted to the container (docs/plugins/catenary_2np.md).
 
 Usage
     | parameter   | meaning                                                                                                                                                                   | unit | default  |
@@ -107,16 +47,6 @@ Usage
     | restitution | normal-velocity restitution e of the geometric confinement (1 = specular reflection)                                                                                      | 1    | 1.0      |
     | min_depth   | least depth inside the wall of a returned particle (strictly inside)                                                                                                      | dx   | 0.001    |
     | force_cfl   | dt <= force_cfl sqrt(h/a) for the wall force at returned particles (Monaghan 1992)                                                                                        | 1    | 0.25     |
-
-    Why "mirrored" is the default: the printed recurrence, marched end to end, takes each step with
-    the slope at its left end; on the right branch |f'| grows along the step and the gaps exceed Δ,
-    the more the steeper the flank (larger n) and the coarser Δ, while mirrored and exact keep every
-    gap ≤ Δ (tests/unit/test_plugin_catenary_2np.cpp prints the largest gap/Δ, the run summary
-    reports it; measured: docs/plugins/catenary_2np.md). On the left branch |f'| falls along the
-    march, so the step uses the steepest slope of its interval and chord ≤ arc ≤ Δ; the well is
-    symmetric, so marching the published recurrence from the dissertation's ξ_1 = left end to the
-    axis and mirroring it is the same recurrence with every gap ≤ Δ. The exact chord variant
-    (geometry/) is the third choice.
 
 Example
     "boundary": {"name": "catenary_2np", "params": {"restitution": 0.5, "strength": 1.0}}

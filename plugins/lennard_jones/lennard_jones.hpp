@@ -8,64 +8,24 @@ Description
     2003, eq. 4.93):
         f_ab = D [ (r0/r)^p1 − (r0/r)^p2 ] r_ab / r²     r ≤ r0
              = 0                                           r > r0
-    r_ab = r_a − r_b (boundary → fluid), r = |r_ab|. The bracket vanishes at r = r0 and is positive
-    for r < r0 (p1 > p2), so the force is purely repulsive and continuous at the cut-off. Note the
-    division by r² (the Fortran's /rr**2), not the `/rr*rr` precedence bug of some C translations.
-        Published (default): p1 = 12, p2 = 4 (Monaghan 1994; Liu & Liu 2003).
-        Variants: (12, 6) GPUSPH defaults; (4, 2) SWIFT-fork / rainac-sphere / other codes.
-        D = 5 g H (Monaghan 1994 for a dam break; GPUSPH 5·g·H_maxfall): D = 0 selects 5·|g|·H with
-          H the scenario's fall height (highest initial fluid point above the lowest wall point).
-        r0 = the initial particle spacing dx (parameter in units of dx).
-
-    Placement: one line of boundary particles at spacing dx, `offset` = 0.5 dx behind the wall
-    curve. With fluid particles starting dx/2 inside the curve, the first fluid row is then exactly
-    r0 = dx from its nearest boundary particle, where the force is zero: the tank starts in
-    equilibrium with respect to the wall (boundary-formulas §3; the dissertation's "start with no
-    fluid particle too close to a wall"). With offset 0 the first row would start at r0/2 with
-    D(2^12 − 2^4)/(r0/2) — an explosive start. The container curve (where penetration is counted)
-    is then r0/2 in front of the boundary line, deep inside the repulsive range.
-
-    Stiffness and time step (boundary-formulas §3 pitfall 4). Along r the force magnitude is
-    g(r) = D[(r0/r)^p1 − (r0/r)^p2]/r, with stiffness k(r) = |g′(r)| = D[(p1+1)(r0/r)^p1 −
-    (p2+1)(r0/r)^p2]/r². The core's force criterion dt ≤ 0.25√(h/|a|) includes this acceleration
-    but does not bound the stiffness: near r0 the force vanishes while k = D(p1 − p2)/r0² does not,
-    and for (12, 4), h = 1.3 dx it lets ω dt = 0.25√(h k/g) reach 1.2 at r = 0.7 r0 and exceed the
-    leapfrog stability limit 2 for r < 0.26 r0. This plugin therefore declares
-        dt ≤ dt_stiffness_factor / ω_max,   ω_a² = Σ_b k(r_ab),   dt_stiffness_factor = 0.1
-    KDK leapfrog is stable for ω dt < 2, but its energy on an oscillator is off by a relative
-    (ω dt)²/4 (the shadow-energy difference), and a particle that leaves the LJ range keeps an
-    error of that order of its wall-interaction energy. At the acoustic CFL step a wall-adjacent
-    particle is stable (ω dt well below 2), but the energy residual of a dam break falls when dt is
-    reduced: it is integration error, not an inconsistency. ω dt ≤ 0.1 bounds the per-encounter
-    error by 0.25 % and lowers the residual at the cost of more steps; factors 0.5 and 0.2 leave the
-    bound inactive or nearly so (measured: docs/plugins/lennard_jones.md). Monaghan 1994
-    gives no step rule for the wall force; this is a numerical-accuracy choice, not a physics
-    constant, and dt_stiffness_factor = 0.5 is the pure stability guard.
-
-    The force acts on the fluid only (no reaction on the fixed wall): the fluid's momentum changes by
-    the wall impulse by design. It is conservative (potential Φ(r) = D[((r0/r)^p1 − 1)/p1 −
-    ((r0/r)^p2 − 1)/p2]); the core books its power as wall work. No fluid–wall viscosity (free
-    slip), as published; Monaghan 1994 lets the boundary particles into the viscous terms, which
-    this core's non-summing markers do not do. Corners: the corner boundary particle sits on the
-    mitred corner of the offset curve, at √2 r0 from the corner fluid particle; the force is central
-    (along r_ab) so it needs no normal. The force is bumpy along the wall (between two boundary
-    particles a fluid particle can come to √(r0² − (dx/2)²) = 0.87 r0 of the wall line before it
-    feels anything) — the known drawback that Monaghan–Kos and Monaghan 2005 fix.
-
-Measured
-    With the defaults the hydrostatic tank and the dam break lose no particle and none crosses the
-    wall; the row next to the wall reads high while the interior field is close to hydrostatic
-    (measured: docs/plugins/lennard_jones.md).
+    r_ab = r_a − r_b (boundary → fluid), r = |r_ab|: purely repulsive for p1 > p2, continuous at the
+    cut-off; the division is by r² (the Fortran's /rr**2).
+        Published (default): p1 = 12, p2 = 4 (Monaghan 1994; Liu & Liu 2003). Variants: (12, 6)
+          GPUSPH; (4, 2) SWIFT-fork and other codes.
+        D = 5 g H (Monaghan 1994 for a dam break): D = 0 selects 5·|g|·H, H the scenario's fall height.
+        r0 = the initial particle spacing dx.
+    The boundary line sits offset = 0.5 dx behind the wall curve, so the first fluid row starts at
+    r = r0, where the force is zero. The force is conservative, Φ(r) = D[((r0/r)^p1 − 1)/p1 −
+    ((r0/r)^p2 − 1)/p2], acts on the fluid only, with no fluid–wall viscosity (free slip). The core's
+    force criterion does not bound its stiffness k(r) = D[(p1+1)(r0/r)^p1 − (p2+1)(r0/r)^p2]/r², so
+    the plugin declares dt ≤ dt_stiffness_factor/ω_max, ω_a² = Σ_b k(r_ab) (a numerical-accuracy
+    choice: Monaghan 1994 gives no step rule for the wall force). The placement, the stiffness
+    analysis, the corners, and the measured figures: docs/plugins/lennard_jones.md.
 
 Moving walls
     Evaluated in the container's frame (plugins/common/container_frame.hpp) on the position relative
-    to the moved wall particles (Monaghan 1994); no velocity enters the force.
-    Wall bodies (a piston, gate or flap; plugin_api.hpp WallBody): one boundary line per body,
-    `offset` behind its faces inside the solid, placed from the body's shape and carried with it.
-    Each body's particles act in that body's frame (container_frame.hpp BodyFrame: the position
-    relative to that body), and the forces of all bodies add; the step bound sums ω_a² over the
-    boundary particles of every body acting on a. D = 5 g H (H the scenario's fall height) and
-    r0 = dx are the same for every body.
+    to the moved wall particles; no velocity enters the force. Wall bodies: one boundary line per body,
+    each acting in its body's frame (BodyFrame), the forces adding (docs/plugins/lennard_jones.md).
 
 Usage
     | parameter           | meaning                                                                                                                                          | unit    | default |

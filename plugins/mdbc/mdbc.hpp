@@ -5,54 +5,30 @@
 Description
     Fixed boundary particles in layers behind the wall (as `dynamic`), in the fluid's continuity and
     momentum sums, whose density is not integrated but set before every evaluation from the fluid
-    around a ghost node mirrored across the wall into the fluid (plugin API 3: the refresh stage
-    gets the core's fluid neighbour grid):
+    around a ghost node mirrored across the wall into the fluid (English et al. 2022):
       x_g = 2 x_c − x_b,   x_c the closest point of the wall curve (geometry/, CGAL)
-    — along the inward normal for a flat wall, a point mirror through the vertex behind a convex
-    corner (DualSPHysics' corner rule). At x_g the density and its gradient are interpolated to first
-    order by the kernel-corrected SPH interpolation of Liu & Liu (2006): the Taylor expansion
-    ρ_f ≈ ρ_g + (x_f − x_g)·∇ρ_g, weighted by W_gf V_f and by ∇_gW_gf V_f (V_f = m_f/ρ_f), gives
+    (a point mirror through the vertex behind a convex corner: DualSPHysics' corner rule). At x_g
+    the density and its gradient are interpolated to first order by the kernel-corrected SPH
+    interpolation of Liu & Liu (2006), V_f = m_f/ρ_f, d = x_f − x_g (solved with Eigen):
       ⎡ Σ V W        Σ V d_x W        Σ V d_y W      ⎤ ⎡ ρ_g    ⎤   ⎡ Σ m W    ⎤
-      ⎢ Σ V ∂_xW     Σ V d_x ∂_xW     Σ V d_y ∂_xW   ⎥ ⎢ ∂_xρ_g ⎥ = ⎢ Σ m ∂_xW ⎥ ,   d = x_f − x_g
+      ⎢ Σ V ∂_xW     Σ V d_x ∂_xW     Σ V d_y ∂_xW   ⎥ ⎢ ∂_xρ_g ⎥ = ⎢ Σ m ∂_xW ⎥
       ⎣ Σ V ∂_yW     Σ V d_x ∂_yW     Σ V d_y ∂_yW   ⎦ ⎣ ∂_yρ_g ⎦   ⎣ Σ m ∂_yW ⎦
-    (exact for a linear density field; solved with Eigen). Then the density is extrapolated
-    linearly from the ghost node back to the boundary particle (English et al. 2022):
+    and extrapolated linearly back to the boundary particle (English et al. 2022):
       ρ_b = ρ_g + (x_b − x_g)·∇ρ_g,     p_b = B[(ρ_b/ρ0)^γ − 1] + χ,   c_b = c(ρ_b)
-    When the matrix is ill-conditioned (a ghost node near the free surface or with few neighbours),
-    |det A| < det_threshold (DualSPHysics: 10⁻³; A is dimensionless, its diagonal ≈ 1 in the bulk),
-    the zeroth-order Shepard value is used instead, ρ_b = Σ m W / Σ V W, as English et al. describe;
-    without fluid neighbours ρ_b = ρ0. Two further guards of DualSPHysics' later mDBC2
-    (JSphCpu_mdbc.cpp), off by default since the paper has only the determinant, send a ghost node
-    to the Shepard value too: a nearly empty kernel (Σ V W < min_kernel_sum; mDBC2: 0.1) and a
-    badly conditioned matrix (dx² ‖A‖∞ ‖A⁻¹‖∞ > max_condition; mDBC2: 50). The determinant alone
-    passes a ghost node in a thin fluid wedge (the 20° contact line of experiments/tilted_tank.json)
-    whose one-sided gradient, extrapolated over |x_b − x_g|, kicks the fluid there; measured in
-    docs/plugins/mdbc.md. mDBC2's other changes (pressure cloning along the normal instead of the
-    gradient, switching off an unsubmerged ghost, slip modes) are not implemented.
-    The boundary particles do not move and their velocity is the wall's (0) in every pair term:
-    this is the original mDBC ("vel = 0" in DualSPHysics), not the later no-slip/free-slip variants. `clamp_density` (on by default) applies the clamp ρ_b ≥ ρ0
-    that DualSPHysics applies to its DBC boundary particles ("to prevent absorption of fluid
-    particles by boundaries", JSphCpu.cpp) after the extrapolation: a fluid in tension next to
-    the wall extrapolates ρ_b < ρ0, a negative wall pressure that pulls the fluid through the
-    wall. Without it (false: the extrapolation as written; whether DualSPHysics clamps after its
-    mDBC correction is not verified here) the coarse dam break lets 6 particles through the walls
-    and a falling block in a box diverges (docs/plugins/mdbc.md).
-
-    Placement: layer k at (offset + k·layer_spacing)·dx behind the container curve, sampled at equal
-    arc length (spacing·dx) by geometry/, not staggered; with offset = 0.5 the wall curve lies dx/2
-    in front of the first layer (DualSPHysics' boundary interface "at dp/2"). `layers = 0` takes
-    ceil((2h/dx − offset)/layer_spacing) layers (3 for h = 1.3 dx).
+    If |det A| < det_threshold (DualSPHysics: 10⁻³) the Shepard value ρ_b = Σ m W / Σ V W is used,
+    as English et al. describe; without fluid neighbours ρ_b = ρ0. DualSPHysics mDBC2's kernel-sum
+    and condition-number guards (JSphCpu_mdbc.cpp) are options, off by default. The boundary
+    particles keep the wall's velocity in every pair term (the original mDBC, "vel = 0").
+    `clamp_density` (default) applies DBC's clamp ρ_b ≥ ρ0 (DualSPHysics JSphCpu.cpp) after the
+    extrapolation. Layer k lies (offset + k·layer_spacing)·dx behind the wall curve; `layers = 0`
+    takes as many as the kernel support needs. The guards, the clamp, the placement and the
+    measured figures: docs/plugins/mdbc.md.
 
 Moving walls
-    Boundary particles carried with the body by the core, their ghost nodes moved with it (x_b + n_b
-    mapped by the motion, as DualSPHysics' MoveMatBound does); the particle keeps the body's
-    velocity in every term: English et al. (2022)'s original mode, DualSPHysics SlipMode 1 ("DBC
-    vel=0").
-    Wall bodies (a piston, a gate; plugin API 4): the same layers inside each body's solid, each
-    particle tagged with its body, so the core carries it with that body; its ghost node is mirrored
-    across that body's own wall at setup and moved with that body (DualSPHysics applies mDBC to every
-    boundary object alike). A body's corners are 270° seen from the fluid: the ghost nodes mirror
-    across the faces, none into the quadrant beyond a corner.
+    Boundary particles carried with the body by the core, their ghost nodes moved with it (as
+    DualSPHysics' MoveMatBound does), the body's velocity in every term (English et al. 2022;
+    DualSPHysics SlipMode 1). Wall bodies: the same layers inside each body, ghost nodes mirrored
+    across that body's own wall (docs/plugins/mdbc.md "Moving walls").
 
 Usage
     | parameter      | meaning                                                                                                                            | unit | default |

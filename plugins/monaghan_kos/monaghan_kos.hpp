@@ -17,63 +17,20 @@ Description
         ε(z) = eps_z_min (z ≥ 0); |z/h0| + eps_z_min (−h0 ≤ z < 0); 1 (|z/h0| > 1)   (2.17)
         ε(u⊥) = 0 (u⊥ > 0); eps_u_factor |u⊥|/c0, capped at 1 (u⊥ ≤ 0)             (2.18)
         u⊥ = (v_WP − v_BP)·n  (v_BP = 0: fixed wall)
-    Δb is the BP spacing on the side of ξ (Δb_next for ξ > 0, Δb_prev otherwise), as in
-    monaghanBC_2D.f. z is the elevation of the BP above the still-water level h0 = h_swl, measured
-    from the container's lowest point along −g (the guide does not say whose z; the code uses
-    z_BP, which keeps ε(z) a fixed property of each BP). h_swl = 0 selects the scenario's fall
-    height H (the initial column height of a dam break, which has no still water; boundary-formulas
-    §1.3 pitfall 2).
-
-    Published form vs. variants. The sources disagree on P and the paper itself (Monaghan & Kos
-    1999) could not be checked (boundary-formulas §10, open item 1). Two published texts exist:
-    the source dissertation (§5.1.1, restating Monaghan & Kos) gives P(x) = ½[1 + cos(πx/Δp)] for
-    x < Δp, and the SPHysics guide prints 2π (eq. 2.15) while saying P is "chosen so that a water
-    particle experiences a constant repulsive force as it travels parallel to the wall". Only the π
-    form has that property: P(ξ) + P(Δb − ξ) = 1 exactly [DERIVED, boundary-formulas §1.2]. The 2π
-    form's support can only be |ξ| ≤ Δb/2 (beyond it the cosine rises back to 1), so the summed
-    profile ½[1 + cos(2πξ/Δb)] VANISHES midway between two BPs — and on a box filled on the dx
-    lattice every first-row particle sits exactly at such a midpoint. So the default is the π form
-    of the dissertation and the SPHysics code (the form consistent with the stated intent of the
-    published method); the guide's printed 2π is the variant "published_2pi", kept so that its
-    failure can be measured (measured: docs/plugins/monaghan_kos.md).
-      - ε(u⊥) factor: 20 (guide eq. 2.18, default) vs 40 (monaghanBC_2D.f).
-      - Not implemented from the code (not in the published form): A's extra term for separating
-        motion and the (10/coef)² scaling of A, dyn_head (zero for a fixed wall anyway), the
-        angular-momentum-correction variant (monaghanBC_AngMomCorrection_2D.f).
-
-    No force for ψ ≤ 0, as published: a WP that reaches the BP line is not pushed back, so with
-    the BPs on the container curve (offset 0, SPHysics' layout) a particle counted as outside is
-    lost for good (boundary-formulas §1.3 pitfall 3). R ∝ q^(−1/2) is mildly stiff; the core's
-    force criterion dt ≤ 0.25√(h/|a|) (|a| includes this wall term) keeps ω dt = 0.25√(h|R′|/R)
-    = 0.25√(h/(2ψ)) below 2 for ψ > h/128, so no extra time-step bound is declared.
-
-    Corners: the corner BP carries the bisector normal (45° in a box); a WP in the corner is pushed
-    along the diagonal by it and along the wall normals by the BPs next to it.
-
-    Momentum: the force acts on the fluid only (no reaction on the fixed wall), so the fluid's
-    momentum changes by the wall impulse by design. No fluid–wall viscosity (free slip) unless
-    visc_wall > 0, the SPHysics wall friction (celij_BC_Monaghan_2D.f):
-        a_WP += V_WP ν_wall (r_ab·∇_a W_ab)/(r² + η²) v_ab,  V_WP = m/ρ, η = eta_factor·h,
-    summed over the BPs within the kernel support.
-
-Measured
-    With the default sphysics_pi profile the hydrostatic tank and the dam break lose no particle;
-    with published_2pi both lose particles: the bottom row sits at the P = 0 midpoints and falls
-    through. The row next to the wall reads high while the interior field is close to hydrostatic
-    (measured: docs/plugins/monaghan_kos.md).
+    z is the BP's elevation above the still-water level h0 = h_swl (0: the fall height H). The π
+    profile is the default because only it sums to 1 between neighbouring BPs (the guide's printed
+    2π vanishes midway between them, where a box's first row sits). No force for ψ ≤ 0, as
+    published. The force acts on the fluid only; free slip unless visc_wall > 0, the SPHysics wall
+    friction (celij_BC_Monaghan_2D.f):
+        a_WP += V_WP ν_wall (r_ab·∇_a W_ab)/(r² + η²) v_ab,  V_WP = m/ρ, η = eta_factor·h
+    The choice of profile, the variants not implemented, the time step, the corners and the
+    measured figures: docs/plugins/monaghan_kos.md.
 
 Moving walls
     Evaluated in the container's frame (plugins/common/container_frame.hpp): the BPs move and turn
-    with the wall, and the approach factor uses the relative normal velocity u⊥ = (v_i − v_b)·n
-    (SPHysics 2D movingPaddle_2D.f and monaghanBC_2D.f, which recompute n and t after each move).
-    Wall bodies (a piston, gate or flap; plugin_api.hpp WallBody): one BP line per body on its
-    faces (`offset` behind them is into the solid), placed from the body's shape and carried with
-    it, as SPHysics moves a paddle's own BPs. Each body's BPs act with the fixed-wall law in that
-    body's frame (container_frame.hpp BodyFrame: ψ, ξ and u⊥ relative to that body), and the terms
-    of all bodies add. ε(z) of a body's BP takes z as for the container's: the BP's elevation above
-    the container's lowest point along −g at t = 0, against the same h0, fixed with the BP. A body's
-    corners are re-entrant seen from the fluid (a plate's are 270°); its corner BP carries the
-    bisector normal as any corner BP does. A, h0 and c0 are the scenario's, the same for every body.
+    with the wall; u⊥ = (v_i − v_b)·n is the relative normal velocity (SPHysics 2D movingPaddle_2D.f
+    and monaghanBC_2D.f). Wall bodies: one BP line per body, each acting in its body's frame
+    (BodyFrame), the terms adding (docs/plugins/monaghan_kos.md "Moving walls").
 
 Usage
     | parameter    | meaning                                                                                                                                                                                                                                         | unit  | default     |
