@@ -7,8 +7,8 @@
 # by the shorter tests of the same suites. Also the bounds on a recorded weakness measured with the
 # release build (MdbcInclinedWalls: a chaotic largest speed, whose value depends on the build's
 # floating-point code, not only on the source), and the standing-wave check of the conformance
-# suite (minutes per plugin under ASan, and its escape counts are as chaotic: ferrari's and mdbc's are 1 and 4 with the
-# release build, 3 and 6 with the ASan one; the correction and the fit it runs are reached under ASan by
+# suite (minutes per plugin under ASan, and its escape counts are as chaotic, differing between the
+# release and the ASan build: docs/testing.md "Where the tests' figures come from"; the correction and the fit it runs are reached under ASan by
 # tests/unit/test_conservation.cpp and test_standing_wave.cpp); and its moving-wall checks (whole tank
 # cases per plugin, up to 10 s simulated: the moving-wall code they reach — placement, carried wall
 # particles, the container frame, loads, surface probes — runs under ASan in

@@ -13,9 +13,9 @@
 namespace wallbench {
 
 namespace {
-// Resident bytes per particle at the peak: 386–440 B per fluid particle measured over the dam break
-// from dx = a/25 to a/200 (docs/performance.md "Memory"), rounded up, plus the checkpoint's
-// in-memory tree (≈ 13 doubles per particle at 16 B each) while one is written.
+// Resident bytes per particle at the peak: the bytes per fluid particle measured over the dam break
+// from dx = a/25 to a/200 (docs/performance.md "What limits the speed now", Memory), rounded up,
+// plus the checkpoint's in-memory tree (≈ 13 doubles per particle at 16 B each) while one is written.
 constexpr double kBytesPerParticle = 450.0 + 13 * 16.0;
 constexpr double kFixedMb = 60.0;  // the binary, its libraries, CGAL's geometry, the plugin
 std::string human(double v) {

@@ -752,11 +752,9 @@ bool Simulation::advance() {
     // The next step's first half-kick uses the rates of this state. Left as evaluated before the
     // correction, they pair the pressure force of the uncorrected (x, v) with the corrected
     // velocity: ½dt m a_p·(v' − v) of work per corrected particle that no ledger term books (a
-    // reflected particle's pressure work and internal-energy change no longer cancel). Measured on
-    // the geometry family's 15°-tilted box under catenary_2np with strength 0 (dx = 0.025): energy
-    // residual 3.6e-2 of E0 with the stale rates, 6.6e-3 with rates re-evaluated here (docs/core.md
-    // "Time integration"). So a step whose constraint changed anything is followed by a fresh
-    // evaluation (one per correcting step).
+    // reflected particle's pressure work and internal-energy change no longer cancel; the energy
+    // residuals with stale and with re-evaluated rates: docs/core.md "Time integration"). So a step
+    // whose constraint changed anything is followed by a fresh evaluation (one per correcting step).
     bool changed = false;
     for (std::size_t i = 0; i < n && !changed; ++i)
       changed = fluid_.x[i] != pre_constraint_[i] || fluid_.y[i] != pre_constraint_[n + i] || fluid_.vx[i] != pre_constraint_[2 * n + i] ||

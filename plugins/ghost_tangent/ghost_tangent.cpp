@@ -49,9 +49,8 @@ PluginInfo GhostTangent::info() {
         "run_away = reflect: factor on the returned depth and normal velocity (1: the particle takes its image's state, energy-neutral)"}},
       // Mirroring about the local tangent assumes a locally convex wall: at a re-entrant corner
       // the images of the fluid on one side land in the fluid on the other side of the corner
-      // (the dissertation's review: ghosts are "hard for complex geometry"). Measured on the
-      // conformance geometry family's notch (a step on the floor, two 270° corners, dx = 0.025):
-      // the resting fill and the falling block both diverged before 0.8 s.
+      // (the dissertation's review: ghosts are "hard for complex geometry"; what the notch gave
+      // before the refusal: docs/plugins/ghost_tangent.md "Re-entrant corners").
       {0.0, false,
        "mirror images about the wall tangent assume a locally convex wall; at a re-entrant corner the images of one "
        "side land in the fluid of the other"}};
@@ -154,7 +153,7 @@ void GhostTangent::generate(const geometry::Container& container, const FluidPar
       auto emit = [&](double gx, double gy, double gvx, double gvy, double mass, double nx, double ny) {
         local.push_back({gx, gy, gvx, gvy, f.rho[i], f.p[i], f.c[i], mass, nx, ny, static_cast<std::int64_t>(i)});
       };
-      // Mirror about the tangent line through (bx, by) with normal (nx, ny) (boundary-formulas §4.1).
+      // Mirror about the tangent line through (bx, by) with normal (nx, ny) (Colagrossi & Landrini 2003).
       auto mirror = [&](double d, double nx, double ny, double mass) {
         const double gx = xi - 2.0 * d * nx, gy = yi - 2.0 * d * ny;
         double gvx, gvy;

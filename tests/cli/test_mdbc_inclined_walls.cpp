@@ -1,9 +1,8 @@
 // A recorded weakness of `mdbc` as published (docs/plugins/mdbc.md "Inclined walls"), bounded so
 // that it cannot grow unnoticed, and the effect of its optional mDBC2 condition-number guard.
-// experiments/tilted_tank.json at its own resolution (dx = 0.02, 3 s, settled first), one thread:
-// measured on 2026-12-17 with the defaults, a spurious speed of 0.744 √(gH) (every other bundled
-// plugin ≤ 0.122) and a wall work of +5.2e-3 E0 (the wall feeds the fluid); with max_condition = 50,
-// 0.131 √(gH) and +1.2e-3 E0. Bounds: the measured figure + 20 %, wider than the 10 % of the
+// experiments/tilted_tank.json at its own resolution (dx = 0.02, 3 s, settled first), one thread; the
+// figures the bounds come from, with and without the guard: docs/testing.md "Where the tests'
+// figures come from". Bounds: the measured figure + 20 %, wider than the 10 % of the
 // conformance bounds because a largest speed after 1.5 s of sloshing is chaotic in the summation
 // order (as the symmetry figures are, tests/conformance/README.md). The guard's bound lies far below
 // the default's measured figure, so the second test fails if the guard stops acting.

@@ -1,8 +1,8 @@
 // The time-step floor: a run whose step collapses below time.dt_floor_fraction of its first step
 // stops as diverged (exit 3) with the reason, the step, the time and the particles that set the
-// step, and keeps its output. Measured on the coarse dam break (dx = 0.05, settle off, `dynamic`):
-// dt falls by 3–10 % in the first 0.5 s as the surge accelerates (c + |v| grows), so a floor of
-// 0.97 must fire (it did at step 786, t = 0.18 s) and 0.9 must not.
+// step, and keeps its output. On the coarse dam break (dx = 0.05, settle off, `dynamic`) dt falls in
+// the first 0.5 s as the surge accelerates (c + |v| grows), so a floor of 0.97 must fire and 0.9 must
+// not (the measured fall: docs/testing.md "Where the tests' figures come from").
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,8 +1,9 @@
 // A broken energy ledger is never `ok`, and the time step keeps it closed at low viscosity
-// (docs/metrics.md "Status", docs/core.md "Time integration"). Measured on the standing wave
+// (docs/metrics.md "Status", docs/core.md "Time integration"). The standing wave
 // (experiments/standing_wave.json, alpha = 0.02, the standard scheme, `dynamic`, 1 thread) to 3 s at C = 0.3: with the
-// Courant number used as given the acoustic modes grow and the residual reaches 1.17 E0 (bound
-// 0.01); scaled for the low damping (C_used = 0.3 (0.2)^(1/3) = 0.175) it stays at 2.0e-8 E0.
+// Courant number used as given the acoustic modes grow and the residual exceeds its bound (0.01);
+// scaled for the low damping (C_used = 0.3 (0.2)^(1/3) = 0.175) it stays far below it (the measured
+// residuals: docs/testing.md "Where the tests' figures come from").
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -43,7 +44,7 @@ TEST(UnbalancedStatus, TheDampedCourantNumberKeepsTheLedgerClosedAtLowViscosity)
   EXPECT_EQ(r.exit_code, 0) << r.output;
   const auto s = read_json(dir / "out" / "summary.json");
   EXPECT_EQ(s.at("status"), "ok");
-  EXPECT_LT(s.at("/drift/energy_residual_max_rel"_json_pointer).get<double>(), 1e-6);  // 2.0e-8 measured
+  EXPECT_LT(s.at("/drift/energy_residual_max_rel"_json_pointer).get<double>(), 1e-6);  // docs/testing.md
   const auto used = read_json(dir / "out" / "run.json").at("/scenario/time/cfl_used"_json_pointer).get<double>();
   EXPECT_NEAR(used, 0.3 * std::cbrt(0.2), 1e-12);
 }

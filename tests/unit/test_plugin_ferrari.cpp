@@ -139,7 +139,7 @@ TEST(Ferrari, MirroredRowCompletesTheNormalGradientOfAFlatWall) {
     const double wall = s.out.ax[i] * nx + s.out.ay[i] * ny;
     EXPECT_LT(fluid, 0.0);  // the truncated lattice pushes the first row into the wall
     EXPECT_GT(wall, 0.0);   // the ghosts push it back
-    // 82 % (between markers) … 103 % (above a marker) of the deficit (header, derivation).
+    // 82 % (between markers) … 103 % (above a marker) of the deficit (docs/plugins/ferrari.md, the weight ω_w).
     EXPECT_GT(wall / -fluid, 0.75) << deg;
     EXPECT_LT(wall / -fluid, 1.10) << deg;
     // Second row (1.5 dx): out of reach of the ghosts (|x_i − x_w| ≥ h), as in the paper.

@@ -104,7 +104,7 @@ inline std::vector<double> arc_length_refill(const CatenaryWellShape& w, double 
   }
   // Close at the right end. A remainder shorter than Δ/2 would put two points almost on top of each
   // other; moving the last point onto the end (the earlier closure) merged the remainder into the
-  // previous gap, up to 1.5 Δ (1.35 Δ measured for n = 4, Δ = 0.02). Instead the last point is moved
+  // previous gap, up to 1.5 Δ (docs/plugins/catenary_2np.md "Marker gaps"). Instead the last point is moved
   // so the final two chords are equal, each below the previous gap.
   if (xi.size() > 1 && chord(xi.back(), x_end) < 0.5 * delta) {
     const double a = xi[xi.size() - 2];

@@ -11,8 +11,7 @@
 // jet) sees only its own image at distance 2d, and the image's pressure force is ∝ W′(2d), which
 // vanishes as d → 0 for every smooth kernel (W′(0) = 0); with p < 0 (a stretched droplet) it even
 // pulls the particle towards the wall. So the barrier the pure method offers an isolated particle is
-// finite, and measured: a 4×4 blob thrown at 2√(gH) loses 5 particles through the wall under pure
-// ghost_tangent (tests/conformance). Public ghost-particle codes pair the images with exactly this
+// finite (the escapes under pure ghost_tangent: docs/plugins/ghost_tangent.md). Public ghost-particle codes pair the images with exactly this
 // geometric return — sph-blitz (X. Y. Hu) `Boundary::RunAwayCheck` mirrors a real particle that left
 // through a wall back inside; AQUAgpusph pairs its walls with an `ElasticBounce` stage.
 //
