@@ -14,8 +14,7 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 
 # The instruction set the core, the plugins and the tests are compiled for. "native" (the default)
 # is the build host's: the pair loops run four double lanes per AVX2 instruction with FMA (two
-# with SSE2), 1.2× the generic x86-64 build's throughput on the dam break (docs/performance.md,
-# measured 1.68 against 1.42 M particle-steps/s). For a cluster,
+# with SSE2); its throughput against the generic x86-64 build's: docs/performance.md. For a cluster,
 # build on (or for) the oldest node: -DWALLBENCH_ARCH=x86-64-v3; "" keeps the compiler's default.
 set(WALLBENCH_ARCH "native" CACHE STRING "-march= value for all targets (\"\" for the compiler's default)")
 if(WALLBENCH_ARCH)

@@ -4,7 +4,7 @@
 // the series rows and sensor windows so far, the output files' lengths), written atomically; the
 // two newest periodic ones are kept, so a kill while one is written still leaves a whole one.
 // CBOR, not JSON text: it keeps every bit of a double and NaN (a front position before the front
-// forms), and writes ~5× faster.
+// forms), and writes faster (docs/core.md "Checkpoints and resume").
 #include <cstdint>
 #include <filesystem>
 

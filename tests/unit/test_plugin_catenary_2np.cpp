@@ -435,8 +435,8 @@ TEST(PluginCatenary2nP, RefusesAContainerTheFittedWellDoesNotFitIn) {
 // return changes no energy, so the ledger must close as well as the force walls' does on the same
 // run (their residuals on the coarse dam break are ≤ 2.3e-4 of E0, experiments/baselines): bound
 // 1e-3. The half-kick after a return must use rates of the returned state, which the core
-// re-evaluates: with the rates from before the return this run's residual was 1.5e-3 (5.0e-4 with
-// them), and with the fair start on it diverged at t = 0.16 s.
+// re-evaluates (this run's residuals with and without the re-evaluation: docs/testing.md "Where the
+// tests' figures come from").
 TEST(PluginCatenary2nP, PurelyGeometricWallRunsTheDamBreakWithAClosedLedger) {
   const auto out = test::temp_dir("cat_geometric_dam_break");
   const auto r = test::run_command(
