@@ -240,8 +240,8 @@ void PluginHost::discover(const std::vector<fs::path>& extra_folders, const std:
       start = end + 1;
     }
   }
-  // A folder named on the command line that is not one was skipped without a word: the run then
-  // went on without the plugins the user meant to add.
+  // A folder named on the command line that is not one is refused: skipped without a word, the run
+  // would go on without the plugins the user meant to add.
   for (const auto& f : extra_folders) {
     std::error_code ec;
     if (!fs::exists(f, ec))
