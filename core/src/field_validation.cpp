@@ -18,9 +18,9 @@ using Curve = std::vector<std::pair<double, double>>;
 // solved by its LDLᵀ factorisation. The centring makes the system diagonal up to round-off (its
 // condition is that of the data, not that of a raw-moment system with a large x̄), so nothing is
 // lost against a QR of the whole design. Fixed-size Eigen objects and one summation order make the
-// result a function of the data alone: a dynamic-size QR tried first gave a front slope differing
-// in its last bit between a run and its resumed twin on the same points (measured; most likely its
-// vectorised loops follow the heap alignment of the data).
+// result a function of the data alone: a dynamic-size QR can give a front slope differing in its
+// last bit between a run and its resumed twin on the same points (its vectorised loops can follow
+// the heap alignment of the data).
 struct LineFit {
   double a = NAN, b = NAN;
   int n = 0;
