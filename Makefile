@@ -5,7 +5,7 @@ PRESET  ?= release
 JOBS    ?= $(shell nproc)
 FUZZ_SECONDS ?= 300
 
-.PHONY: deps build compare test test-asan fuzz format clean
+.PHONY: deps build compare test test-long test-asan fuzz format clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -22,7 +22,13 @@ compare: build
 # 2-job build: the two StatefulPlugins/CheckpointResume tests side by side 48 s spinning, 11 s
 # passive). The results do not depend on how idle threads wait.
 test: build
-	OMP_WAIT_POLICY=passive ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+	OMP_WAIT_POLICY=passive ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) -LE long
+
+# The tests labelled `long` (tests/long_tests.cmake): whole cases run several times over to be
+# compared (resume against uninterrupted, one thread against two, a killed compare against a fresh
+# one) and the conformance suite's whole-tank checks per plugin. `.ci/run` runs them after `make test`.
+test-long: build
+	OMP_WAIT_POLICY=passive ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) -L long
 
 # The unit, cli and conformance suites built with ASan + UBSan (build-asan); fails on any report.
 test-asan: deps

@@ -1,7 +1,7 @@
 # Included by ctest after the tests gtest_discover_tests found (TEST_INCLUDE_FILES, tests/CMakeLists.txt):
 # adds the label `long` to the tests that run whole cases several times over to compare them
 # (resume against uninterrupted, one thread against two, a killed compare against a fresh one).
-# `make test` runs them like any other; the sanitizer run leaves them out (scripts/test-sanitized.sh,
+# `make test` leaves them out and `make test-long` runs them (CI runs both); the sanitizer run leaves them out (scripts/test-sanitized.sh,
 # WALLBENCH_SANITIZE_LONG=1 keeps them): under ASan each takes minutes, and every code path they
 # reach — checkpoint writing and reading, the threaded loops, compare's scheduler — is also reached
 # by the shorter tests of the same suites. Also the bounds on a recorded weakness measured with the

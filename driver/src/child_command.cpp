@@ -15,7 +15,8 @@ std::vector<std::string> ChildCommand::argv() const {
   for (const auto& s : sets) option("--set", s);
   for (const auto& p : plugin_paths) option("--plugin-path", p);
   if (max_particle_steps > 0) option("--max-particle-steps", format_number(max_particle_steps, 17));
-  if (resume) option("--resume", out_dir.string());
+  if (!write_vtk) args.push_back("--no-vtk");
+  if (resume) option("--resume", resume_from.empty() ? out_dir.string() : resume_from.string());
   return args;
 }
 

@@ -2,6 +2,8 @@
 // (conformance.hpp; what each check runs and asserts: tests/conformance/README.md).
 #include "wallbench/driver/conformance.hpp"
 
+#include "child_command.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -240,17 +242,19 @@ CaseResult run_case_child(const CheckContext& ctx, const fs::path& scenario, con
   spec.out_dir = out;
   spec.threads = 1;
   spec.timeout_s = ctx.case_timeout_s;
-  spec.run_args = {"run",   scenario.string(), "--boundary", ctx.plugin_name, "--plugin-path", ctx.plugin_library.parent_path().string(),
-                   "--out", out.string(),      "--no-vtk",   "--quiet",       "--threads",     "1"};
-  for (const auto& s : sets) {
-    spec.run_args.push_back("--set");
-    spec.run_args.push_back(s);
-  }
+  ChildCommand child;
+  child.scenario = scenario;
+  child.boundary = ctx.plugin_name;
+  child.out_dir = out;
+  child.sets = sets;
+  child.plugin_paths = {ctx.plugin_library.parent_path().string()};
+  child.threads = 1;
+  child.write_vtk = false;
   if (!resume_from.empty()) {
-    spec.run_args.push_back("--resume");
-    spec.run_args.push_back(resume_from);
-    spec.resume = true;
+    child.resume = spec.resume = true;
+    child.resume_from = resume_from;
   }
+  spec.run_args = child.argv();
   std::string cmd = "wallbench";
   for (const auto& a : spec.run_args) {
     cmd += ' ';
