@@ -130,6 +130,15 @@ class Catalogue:
         """The figures the catalogue draws in the plot named `plot`, in catalogue order."""
         return [f for f in self.figures if plot in (f.get("plots") or [])]
 
+    def value(self, row, name, member=None):
+        """The number of the figure `name` in a row (a family's, e.g. "probe_{probe}_first_impulse",
+        for one member), or None when the row or the catalogue lacks it."""
+        fig = next((f for f in self.figures if f.get("name") == name), None)
+        if fig is None:
+            return None
+        pointer = fig["pointer"].replace(fig["family"], member) if fig.get("family") and member else fig["pointer"]
+        return number(resolve(row, pointer))
+
 
 def resolve(row, pointer):
     """The value at a JSON pointer in a row, or None."""
@@ -229,7 +238,7 @@ def number(x):
     return x if math.isfinite(x) else None
 
 
-def fig_surge_front(cases, data_dirs, out):
+def fig_surge_front(cases, catalogue, data_dirs, out):
     cases = [c for c in cases if get(c.row, "validation", "surge_front") and c.column("front_x")]
     if not cases:
         return None
@@ -244,7 +253,9 @@ def fig_surge_front(cases, data_dirs, out):
         t = c.column("t")
         T = [ti * math.sqrt(n2 * c.g / a) for ti in t]
         Z = [(x - x0) / a for x in c.column("front_x")]
-        err, shift, err_s = number(sf.get("rms_error_Z")), number(sf.get("time_shift_T")), number(sf.get("rms_error_Z_shifted"))
+        err = catalogue.value(c.row, "surge_front_rms_error_Z")
+        shift = catalogue.value(c.row, "surge_front_time_shift_T")
+        err_s = catalogue.value(c.row, "surge_front_rms_error_Z_shifted")
         lab = c.label
         if err is not None:
             lab += "  (rms %.3f" % err
@@ -267,7 +278,7 @@ def fig_surge_front(cases, data_dirs, out):
     return save(fig, out, "surge_front.png")
 
 
-def fig_residual_height(cases, data_dirs, out):
+def fig_residual_height(cases, catalogue, data_dirs, out):
     cases = [c for c in cases if get(c.row, "validation", "residual_height") and c.column("residual_height")]
     if not cases:
         return None
@@ -278,8 +289,8 @@ def fig_residual_height(cases, data_dirs, out):
         height = rh.get("column_height", 2.0 * a)
         tau = [ti * math.sqrt(c.g / a) for ti in c.column("t")]
         H = [h / height for h in c.column("residual_height")]
-        err = get(c.row, "validation", "residual_height", "rms_error_H")
-        lab = c.label + ("  (rms %.3f)" % err if isinstance(err, (int, float)) else "")
+        err = catalogue.value(c.row, "residual_height_rms_error_H")
+        lab = c.label + ("  (rms %.3f)" % err if err is not None else "")
         ax.plot(tau, H, style_cycle(i), label=lab)
     ref = find_data("martin_moyce_1952_height_n2_2.csv", data_dirs)
     if ref:
@@ -430,7 +441,7 @@ def sensor_signal(case, name):
     return (case.column("t"), y) if y is not None else (None, None)
 
 
-def fig_probes(cases, data_dirs, out):
+def fig_probes(cases, catalogue, data_dirs, out):
     cases = [c for c in cases if get(c.row, "validation", "probes")]
     if not cases:
         return None
@@ -450,10 +461,16 @@ def fig_probes(cases, data_dirs, out):
                 continue
             H = rhogH / (c.rho0 * c.g)
             label = c.label
-            if isinstance(score.get("rms_error_over_rhogH"), (int, float)):
-                label += " (rms %.2f" % score["rms_error_over_rhogH"]
-                if isinstance(score.get("first_peak_p_over_rhogH"), (int, float)):
-                    label += ", 1st peak %.2f at %.2f" % (score["first_peak_p_over_rhogH"], score["first_peak_T"])
+            rms = catalogue.value(c.row, "probe_{probe}_rms_error_over_rhogH", name)
+            peak = catalogue.value(c.row, "probe_{probe}_first_peak_p_over_rhogH", name)
+            peak_T = catalogue.value(c.row, "probe_{probe}_first_peak_T", name)
+            impulse = catalogue.value(c.row, "probe_{probe}_first_impulse", name)
+            if rms is not None:
+                label += " (rms %.2f" % rms
+                if peak is not None and peak_T is not None:
+                    label += ", 1st peak %.2f at %.2f" % (peak, peak_T)
+                if impulse is not None:
+                    label += ", impulse %.3f" % impulse
                 label += ")"
             ax.plot([ti * math.sqrt(c.g / H) for ti in t], [v / rhogH for v in y], style_cycle(i), lw=1, label=label)
         ref = get(spec, "reference", "data")
@@ -750,10 +767,10 @@ def main():
     catalogue = Catalogue(os.path.join(args.dir, "figures.json"))
     out = os.path.join(args.dir, "plots")
     os.makedirs(out, exist_ok=True)
-    jobs = [lambda: fig_surge_front(cases, data_dirs, out), lambda: fig_residual_height(cases, data_dirs, out),
+    jobs = [lambda: fig_surge_front(cases, catalogue, data_dirs, out), lambda: fig_residual_height(cases, catalogue, data_dirs, out),
             lambda: fig_energy(cases, out), lambda: fig_outside(cases, out),
             lambda: fig_front_fit(cases, catalogue, out), lambda: fig_hydrostatic(cases, catalogue, out),
-            lambda: fig_probes(cases, data_dirs, out), lambda: fig_cost(cases, catalogue, out),
+            lambda: fig_probes(cases, catalogue, data_dirs, out), lambda: fig_cost(cases, catalogue, out),
             lambda: fig_sweeps(cases, catalogue, out),
             lambda: fig_wall_loads(cases, out), lambda: fig_surface_probes(cases, out)]
     if not args.no_snapshots:
