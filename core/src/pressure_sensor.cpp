@@ -237,8 +237,7 @@ double integral_over(const Curve& c, double a, double b) {
   if (c.empty() || c.back().first < b) return NAN;
   double sum = 0.0;
   for (std::size_t k = 0; k + 1 < c.size(); ++k) {
-    const auto [t0, y0] = c[k];
-    const auto [t1, y1] = c[k + 1];
+    const double t0 = c[k].first, y0 = c[k].second, t1 = c[k + 1].first, y1 = c[k + 1].second;
     const double lo = std::max(t0, a), hi = std::min(t1, b);
     if (!(hi > lo) || !(t1 > t0)) continue;
     const auto at = [&](double t) { return y0 + (t - t0) / (t1 - t0) * (y1 - y0); };
