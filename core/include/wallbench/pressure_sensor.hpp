@@ -147,8 +147,8 @@ struct SensorScore {
   double reference_first_peak_p_over_rhogH = NAN;
   double reference_first_peak_T = NAN;
   // The first impact's arrival T_a and its impulse ∫ y dT over [T_a, T_a + kFirstPeakSpan] (the
-  // window of the first peak), simulation and reference alike: figures of an impact that a single
-  // sample's peak is not (Lobovský et al. 2014 report impulses beside peaks).
+  // window of the first peak), simulation and reference alike: a figure of the whole impact, where
+  // the peak is one sample of it (docs/metrics.md "Pressure sensors").
   double first_arrival_T = NAN;
   double reference_first_arrival_T = NAN;
   double first_impulse = NAN;
