@@ -5,7 +5,7 @@
 
 namespace wallbench {
 
-std::string now_iso();  // UTC, "2024-01-31T12:00:00Z"
+std::string now_iso();  // UTC, ISO 8601: YYYY-MM-DDThh:mm:ssZ
 std::string hostname();
 // FNV-1a 64 of a file: identifies the exact plugin binary a run used.
 std::string file_hash(const std::filesystem::path& file);

@@ -26,24 +26,19 @@ namespace {
 // (X >= v) and "max_abs_X" (|X| <= v), the format of the first baselines; several constraints on one
 // figure intersect. Each figure is one check (one JUnit test case) named X. Which figures a baseline
 // gates, and how, is the catalogue's GateRule (figure_catalogue.hpp).
-struct GatedFigure {
-  std::string name;     // check name and baseline key
-  std::string pointer;  // where the figure is in the row (summary.json + driver block)
-  bool count;           // a particle count: written one-sided (max only), rounded up to an integer
-  bool written;         // --write-baseline bounds it when the run measured it
-  double floor;         // absolute floor of the written half-width: round-off and thread-order noise only
-};
-
-const std::vector<GatedFigure>& gated_figures() {
-  static const std::vector<GatedFigure> all = [] {
-    std::vector<GatedFigure> out;
+// The catalogue's gated rows, in catalogue order.
+const std::vector<Figure>& gated_figures() {
+  static const std::vector<Figure> all = [] {
+    std::vector<Figure> out;
     for (const auto& f : figure_catalogue())
-      if (f.gate.kind != GateKind::None)
-        out.push_back({f.name, f.pointer, f.gate.kind == GateKind::OneSided, f.gate.written, f.gate.floor});
+      if (f.gate.kind != GateKind::None) out.push_back(f);
     return out;
   }();
   return all;
 }
+
+// A particle count: written one-sided (max only), rounded up to an integer.
+bool is_count(const Figure& f) { return f.gate.kind == GateKind::OneSided; }
 
 // Figures that no longer exist, and what replaced them (an old baseline naming one is bad input
 // with this hint rather than "unknown bound").
@@ -61,7 +56,7 @@ const Removed kRemoved[] = {
 // --write-baseline margins: the band m ± max(r |m|, floor) around the measured m.
 constexpr double kRelative = 0.25;
 
-const GatedFigure* figure_named(const std::string& name) {
+const Figure* figure_named(const std::string& name) {
   for (const auto& f : gated_figures())
     if (name == f.name) return &f;
   return nullptr;
@@ -281,7 +276,7 @@ std::vector<Check> check_against_baseline(const nlohmann::json& baseline, const 
       if (!band.any) continue;
       Check c{r.spec.boundary, fig.name, true, false, "", 0.0};
       // "<check> (summary <pointer>) = <value> ..., <band>", plus what the baseline measured.
-      const std::string what = std::string(fig.name) + " (summary " + fig.pointer + ")";
+      const std::string what = fig.name + " (summary " + fig.pointer + ")";
       std::string then;
       if (const auto* m = find_value(entry, std::string("/measured/") + fig.name); m && m->is_number())
         then = "; the baseline measured " + num(m->get<double>());
@@ -405,10 +400,11 @@ void write_baseline(const std::filesystem::path& file, const std::string& scenar
   margins["band"] = "[m - d, m + d], d = max(relative x |m|, floor), rounded outward to 3 significant digits";
   margins["counts"] = "max = ceil(m + max(relative x m, floor)), no min: fewer is never a regression";
   for (const auto& f : gated_figures())
-    margins["floor"][f.name] = f.count ? nlohmann::ordered_json(static_cast<long long>(f.floor)) : nlohmann::ordered_json(f.floor);
+    margins["floor"][f.name] =
+        is_count(f) ? nlohmann::ordered_json(static_cast<long long>(f.gate.floor)) : nlohmann::ordered_json(f.gate.floor);
   margins["written"] = nlohmann::ordered_json::array();
   for (const auto& f : gated_figures())
-    if (f.written) margins["written"].push_back(f.name);
+    if (f.gate.written) margins["written"].push_back(f.name);
   b.erase("margins");
   for (const auto& r : results) {
     if (!r.finished()) continue;
@@ -422,11 +418,11 @@ void write_baseline(const std::filesystem::path& file, const std::string& scenar
       const double m = v->get<double>();
       if (!std::isfinite(m)) continue;
       measured[f.name] = *v;
-      if (!f.written) continue;
-      if (f.count) {
-        entry[f.name] = {{"max", static_cast<long long>(std::ceil(m + std::max(kRelative * m, f.floor) - 1e-9))}};
+      if (!f.gate.written) continue;
+      if (is_count(f)) {
+        entry[f.name] = {{"max", static_cast<long long>(std::ceil(m + std::max(kRelative * m, f.gate.floor) - 1e-9))}};
       } else {
-        const double d = std::max(kRelative * std::fabs(m), f.floor);
+        const double d = std::max(kRelative * std::fabs(m), f.gate.floor);
         entry[f.name] = {{"min", round_3(m - d, false)}, {"max", round_3(m + d, true)}};
       }
     }

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "wallbench/driver/figure_catalogue.hpp"
+#include "wallbench/driver/report.hpp"
 
 namespace wallbench::driver {
 
@@ -72,13 +73,8 @@ Figure figure(const std::string& name) {
 }
 
 double figure_value(const nlohmann::json& row, const std::string& name) {
-  try {
-    const nlohmann::json::json_pointer p(figure(name).pointer);
-    if (!row.is_object() || !row.contains(p) || !row.at(p).is_number()) return std::nan("");
-    return row.at(p).get<double>();
-  } catch (const nlohmann::json::exception&) {
-    return std::nan("");
-  }
+  const auto* v = find_value(row, figure(name).pointer);
+  return v && v->is_number() ? v->get<double>() : std::nan("");
 }
 
 // Consecutive rows of one family are expanded member by member (P1's figures, then P3's), so a
